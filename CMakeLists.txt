@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(pantosim VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Dynamic interaction of railway pantographs and overhead contact lines")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PANTOSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(PANTOSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PANTOSIM_BUILD_TESTS "Build the test suite" ON)
+option(PANTOSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(PANTOSIM_BUILD_APPS "Build the pantosim command line" ON)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(pantosim_warnings INTERFACE)
+target_compile_options(pantosim_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${PANTOSIM_WARNINGS_AS_ERRORS}>:-Werror>)
+if(PANTOSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+if(PANTOSIM_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(apps/pantosim)
+endif()
+if(PANTOSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PANTOSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and export -------------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/pantosim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS pantosim pantosim_warnings EXPORT pantosimTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT pantosimTargets NAMESPACE pantosim::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pantosim)
+configure_package_config_file(cmake/pantosimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pantosimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pantosim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pantosimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pantosimConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/pantosimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pantosim)
+install(DIRECTORY cases DESTINATION ${CMAKE_INSTALL_DATADIR}/pantosim)

@@ -1,0 +1,6 @@
+file(GLOB PANTOSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(PANTOSIM_BENCH_SOURCES)
+  add_executable(pantosim_bench ${PANTOSIM_BENCH_SOURCES})
+  target_link_libraries(pantosim_bench PRIVATE pantosim benchmark::benchmark fmt::fmt pantosim_warnings)
+  target_compile_definitions(pantosim_bench PRIVATE PANTOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

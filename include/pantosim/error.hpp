@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// The two error types of pantosim. Every input check throws InputError; the time-step loop
+/// never throws except SimulationError when the state stops being finite.
+
+#include <stdexcept>
+#include <string>
+
+namespace pantosim {
+
+/// A bad input: names the case key, the value given and what would be valid. The case reader
+/// fills `file` and `line` from the key; library callers may leave them empty.
+class InputError : public std::runtime_error {
+ public:
+  /// key: dotted case-file path such as "catenary.wires[1].tension_n";
+  /// value: the offending value as text; valid: what would be accepted.
+  InputError(std::string key, std::string value, std::string valid);
+
+  const std::string& key() const { return key_; }
+  const std::string& value() const { return value_; }
+  const std::string& valid() const { return valid_; }
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+
+  /// Attach the source location of the key (called by the case reader).
+  void set_location(std::string file, int line);
+
+ private:
+  void compose();
+  std::string key_;
+  std::string value_;
+  std::string valid_;
+  std::string file_;
+  int line_ = 0;
+  std::string message_;
+
+ public:
+  const char* what() const noexcept override { return message_.c_str(); }
+};
+
+/// The simulation left the physical domain (non-finite state), with the time and likely cause.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Format a double for messages: shortest text that reads back to the same value.
+std::string format_value(double value);
+
+}  // namespace pantosim

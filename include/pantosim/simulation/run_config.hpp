@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// RunConfig: how a coupled run is made (speed, travel, step, output) and the statistics window.
+
+#include <limits>
+#include <vector>
+
+namespace pantosim {
+
+/// Part of the run over which contact statistics are taken: by the pantograph's own position
+/// (x_min, x_max) or by time (t_min, t_max), not both. Unset bounds default to the whole run.
+struct StatisticsWindow {
+  double x_min = std::numeric_limits<double>::quiet_NaN();  ///< m
+  double x_max = std::numeric_limits<double>::quiet_NaN();  ///< m
+  double t_min = std::numeric_limits<double>::quiet_NaN();  ///< s
+  double t_max = std::numeric_limits<double>::quiet_NaN();  ///< s
+};
+
+struct RunConfig {
+  double speed = 0.0;                 ///< m/s, > 0 (case file: km/h)
+  double start_position = 0.0;        ///< m, leading pantograph position at t = 0
+  double end_position = std::numeric_limits<double>::quiet_NaN();  ///< m; NaN = line length
+  double time_step = 1.0e-3;          ///< s, fixed RK4 step (thesis: 1 ms)
+  double output_interval = 0.0;       ///< s, history sampling; 0 = every step
+  std::vector<double> snapshot_times; ///< s, times of wire-shape snapshots
+  double snapshot_interval = 0.0;     ///< s, > 0 adds snapshots every interval from t = 0
+  int snapshot_points = 0;            ///< samples along the line per snapshot; 0 = 1 per metre + 1
+  StatisticsWindow window;            ///< statistics window
+};
+
+template <class V> void visit_fields(V& v, StatisticsWindow& w) {
+  v.field("x_min_m", w.x_min, "window start, pantograph position, m");
+  v.field("x_max_m", w.x_max, "window end, pantograph position, m");
+  v.field("t_min_s", w.t_min, "window start, time, s");
+  v.field("t_max_s", w.t_max, "window end, time, s");
+}
+
+template <class V> void visit_fields(V& v, RunConfig& r) {
+  v.field("speed_kmh", r.speed, "train speed, km/h", 1.0 / 3.6);
+  v.field("start_m", r.start_position, "leading pantograph position at t = 0, m");
+  v.field("end_m", r.end_position, "leading pantograph position at the end, m");
+  v.field("time_step_s", r.time_step, "fixed integration step, s");
+  v.field("output_interval_s", r.output_interval, "history sampling interval, s (0 = every step)");
+  v.field("snapshot_times_s", r.snapshot_times, "times of wire-shape snapshots, s");
+  v.field("snapshot_interval_s", r.snapshot_interval, "snapshot every interval, s (0 = none)");
+  v.field("snapshot_points", r.snapshot_points, "samples along the line per snapshot");
+  v.table("window", r.window);
+}
+
+}  // namespace pantosim

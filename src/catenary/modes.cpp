@@ -1,0 +1,182 @@
+#include "pantosim/catenary/modes.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "pantosim/error.hpp"
+
+namespace pantosim {
+
+void sine_terms_at(double x, double length, int num_terms, double* out) {
+  if (num_terms <= 0) return;
+  const double theta = std::numbers::pi * x / length;
+  const double s1 = std::sin(theta);
+  out[0] = s1;
+  if (num_terms == 1) return;
+  // sin((m+1) t) = 2 cos(t) sin(m t) - sin((m-1) t)
+  const double two_cos = 2.0 * std::cos(theta);
+  out[1] = two_cos * s1;
+  for (int m = 2; m < num_terms; ++m) out[m] = two_cos * out[m - 1] - out[m - 2];
+}
+
+double bare_wire_frequency_hz(const WireSpec& wire, double length, int m) {
+  const double k = m * std::numbers::pi / length;  // wave number of term m
+  const double omega = k * std::sqrt(wire.tension / wire.linear_density +
+                                     wire.bending_stiffness * k * k / wire.linear_density);
+  return omega / (2.0 * std::numbers::pi);
+}
+
+FourierLagrangeMatrices assemble_fourier_lagrange(const CatenaryModel& model, int sine_terms) {
+  const int M = sine_terms;
+  const int n = model.num_wires() * M;
+  const double L = model.length;
+  const double pi = std::numbers::pi;
+  FourierLagrangeMatrices out;
+  out.sine_terms = M;
+  out.mass = Eigen::MatrixXd::Zero(n, n);
+  out.stiffness = Eigen::MatrixXd::Zero(n, n);
+
+  // Wire terms (A.15, A.30, A.37 with the pi^4 restored): orthogonal sines give diagonals.
+  for (int w = 0; w < model.num_wires(); ++w) {
+    const WireSpec& wire = model.wires[static_cast<size_t>(w)];
+    for (int m = 1; m <= M; ++m) {
+      const int i = w * M + (m - 1);
+      const double mm = static_cast<double>(m) * m;
+      out.mass(i, i) = wire.linear_density * L / 2.0;
+      out.stiffness(i, i) = wire.tension * pi * pi * mm / (2.0 * L) +
+                            wire.bending_stiffness * std::pow(pi, 4) * mm * mm / (2.0 * L * L * L);
+    }
+  }
+
+  // Point elements: a spring of stiffness k stretched by d = s_a . a_a - s_b . a_b adds
+  // k (g g^T) with g the sine vector of wire a minus that of wire b (A.41, A.43); a point
+  // mass adds m (s s^T) to the kinetic energy.
+  std::vector<double> s(static_cast<size_t>(M));
+  Eigen::VectorXd g(n);
+  auto add_spring = [&](const PointSpring& spring) {
+    sine_terms_at(spring.position, L, M, s.data());
+    g.setZero();
+    for (int m = 0; m < M; ++m) {
+      g(spring.wire_a * M + m) += s[static_cast<size_t>(m)];
+      if (spring.wire_b >= 0) g(spring.wire_b * M + m) -= s[static_cast<size_t>(m)];
+    }
+    out.stiffness.noalias() += spring.stiffness * g * g.transpose();
+  };
+  for (const PointSpring& spring : model.supports) add_spring(spring);
+  for (const PointSpring& spring : model.droppers) add_spring(spring);
+  for (const PointMass& mass : model.point_masses) {
+    sine_terms_at(mass.position, L, M, s.data());
+    const Eigen::Map<const Eigen::VectorXd> sv(s.data(), M);
+    out.mass.block(mass.wire * M, mass.wire * M, M, M).noalias() += mass.mass * sv * sv.transpose();
+  }
+  return out;
+}
+
+double ModalBasis::frequency_hz(int i) const { return omega(i) / (2.0 * std::numbers::pi); }
+
+Eigen::Block<const Eigen::MatrixXd> ModalBasis::wire_coefficients(int wire) const {
+  return coefficients.block(wire * sine_terms, 0, sine_terms, coefficients.cols());
+}
+
+double ModalBasis::shape(int mode, int wire, double x) const {
+  if (x < 0.0 || x > length) return 0.0;
+  double y = 0.0;
+  for (int m = 1; m <= sine_terms; ++m) {
+    y += coefficients(wire * sine_terms + (m - 1), mode) * std::sin(m * std::numbers::pi * x / length);
+  }
+  return y;
+}
+
+ModalBasis compute_modes(const CatenaryModel& model) { return compute_modes(model, model.modal); }
+
+ModalBasis compute_modes(const CatenaryModel& model, const ModalSpec& modal) {
+  const int M = modal.sine_terms;
+  const int W = model.num_wires();
+  if (M < 1 || M > 400) {
+    throw InputError("catenary.modal.sine_terms", std::to_string(M), "must be an integer in 1..400");
+  }
+  const FourierLagrangeMatrices fl = assemble_fourier_lagrange(model, M);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(fl.stiffness, fl.mass);
+  if (solver.info() != Eigen::Success) {
+    throw InputError("catenary", "", "the modal eigenproblem did not converge; check the wire data");
+  }
+  const Eigen::VectorXd& lambda = solver.eigenvalues();  // ascending
+
+  // Spurious family: candidates far above what the truncated series can represent on any wire
+  // (docs/model.md, "Which modes are physical").
+  double highest_term = 0.0;
+  for (const WireSpec& w : model.wires) highest_term = std::max(highest_term, bare_wire_frequency_hz(w, model.length, M));
+  const double threshold = 2.0 * highest_term;
+
+  std::vector<int> keep;
+  int num_physical = 0;
+  for (int i = 0; i < lambda.size(); ++i) {
+    const double f = std::sqrt(std::max(lambda(i), 0.0)) / (2.0 * std::numbers::pi);
+    if (f > threshold) continue;
+    ++num_physical;
+    if (modal.cutoff_frequency > 0.0 && f > modal.cutoff_frequency) continue;
+    keep.push_back(i);
+  }
+  if (modal.num_modes > 0) {
+    if (static_cast<int>(keep.size()) < modal.num_modes) {
+      throw InputError("catenary.modal.num_modes", std::to_string(modal.num_modes),
+                       fmt::format("only {} physical modes exist{} with {} sine terms; ask for at "
+                                   "most {} or use more sine terms",
+                                   keep.size(),
+                                   modal.cutoff_frequency > 0.0
+                                       ? fmt::format(" below {} Hz", format_value(modal.cutoff_frequency))
+                                       : "",
+                                   M, keep.size()));
+    }
+    keep.resize(static_cast<size_t>(modal.num_modes));
+  }
+  if (keep.empty()) {
+    throw InputError("catenary.modal.cutoff_hz", format_value(modal.cutoff_frequency),
+                     "keeps no mode; raise the cut-off");
+  }
+
+  ModalBasis basis;
+  basis.length = model.length;
+  basis.num_wires = W;
+  basis.sine_terms = M;
+  basis.contact_wire = model.contact_wire;
+  basis.num_candidates = static_cast<int>(lambda.size());
+  basis.num_physical = num_physical;
+  basis.spurious_threshold = threshold;
+  const int N = static_cast<int>(keep.size());
+  basis.omega.resize(N);
+  basis.modal_mass.resize(N);
+  basis.damping_ratio = Eigen::VectorXd::Constant(N, modal.damping_ratio);
+  basis.coefficients.resize(W * M, N);
+
+  // Sample every wire at 16 points per half-wave of the highest term to scale each shape to a
+  // largest displacement of +1.
+  const int num_samples = 16 * M + 1;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> sines(num_samples, M);
+  for (int k = 0; k < num_samples; ++k) {
+    sine_terms_at(model.length * k / (num_samples - 1), model.length, M, sines.row(k).data());
+  }
+  for (int j = 0; j < N; ++j) {
+    const int i = keep[static_cast<size_t>(j)];
+    Eigen::VectorXd phi = solver.eigenvectors().col(i);
+    double peak = 0.0;
+    for (int w = 0; w < W; ++w) {
+      const Eigen::VectorXd y = sines * phi.segment(w * M, M);
+      for (int k = 0; k < y.size(); ++k) {
+        if (std::abs(y(k)) > std::abs(peak)) peak = y(k);
+      }
+    }
+    phi /= peak;
+    basis.coefficients.col(j) = phi;
+    basis.omega(j) = std::sqrt(std::max(lambda(i), 0.0));
+    basis.modal_mass(j) = phi.dot(fl.mass * phi);
+  }
+  return basis;
+}
+
+}  // namespace pantosim

@@ -1,0 +1,31 @@
+#include "pantosim/error.hpp"
+
+#include <fmt/format.h>
+
+namespace pantosim {
+
+InputError::InputError(std::string key, std::string value, std::string valid)
+    : std::runtime_error(""), key_(std::move(key)), value_(std::move(value)),
+      valid_(std::move(valid)) {
+  compose();
+}
+
+void InputError::set_location(std::string file, int line) {
+  file_ = std::move(file);
+  line_ = line;
+  compose();
+}
+
+void InputError::compose() {
+  std::string where;
+  if (!file_.empty()) where = line_ > 0 ? fmt::format("{}:{}: ", file_, line_) : file_ + ": ";
+  if (value_.empty()) {
+    message_ = fmt::format("{}{}: {}", where, key_, valid_);
+  } else {
+    message_ = fmt::format("{}{} = {}: {}", where, key_, value_, valid_);
+  }
+}
+
+std::string format_value(double value) { return fmt::format("{}", value); }
+
+}  // namespace pantosim

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Library tests: every tests/<folder>/*.cpp but cli/ goes into one GoogleTest executable.
+file(GLOB_RECURSE PANTOSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER PANTOSIM_TEST_SOURCES EXCLUDE REGEX "/cli/")
+add_executable(pantosim_tests ${PANTOSIM_TEST_SOURCES})
+target_link_libraries(pantosim_tests PRIVATE pantosim fmt::fmt nlohmann_json::nlohmann_json
+                      GTest::gtest_main pantosim_warnings)
+target_include_directories(pantosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pantosim_tests PRIVATE
+  PANTOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(pantosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Command-line tests: run the built pantosim binary end to end.
+if(PANTOSIM_BUILD_APPS)
+  file(GLOB PANTOSIM_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  if(PANTOSIM_CLI_TEST_SOURCES)
+    add_executable(pantosim_cli_tests ${PANTOSIM_CLI_TEST_SOURCES})
+    target_link_libraries(pantosim_cli_tests PRIVATE fmt::fmt nlohmann_json::nlohmann_json
+                          GTest::gtest_main pantosim_warnings)
+    target_compile_definitions(pantosim_cli_tests PRIVATE
+      PANTOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      PANTOSIM_CLI="$<TARGET_FILE:pantosim_cli>")
+    add_dependencies(pantosim_cli_tests pantosim_cli)
+    gtest_discover_tests(pantosim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endif()
