@@ -12,6 +12,7 @@ option(PANTOSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(PANTOSIM_BUILD_TESTS "Build the test suite" ON)
 option(PANTOSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(PANTOSIM_BUILD_APPS "Build the pantosim command line" ON)
+option(PANTOSIM_BUILD_PYTHON "Build the Python module (needs pybind11 and NumPy)" ON)
 
 include(GNUInstallDirs)
 
@@ -37,6 +38,9 @@ endif()
 if(PANTOSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PANTOSIM_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
 endif()
 if(PANTOSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
