@@ -94,6 +94,9 @@ void observe(const std::vector<MovingPantograph>& pantographs, SimulationData& d
         h.body_displacement[static_cast<size_t>(b)].push_back(panto.body_displacement(state, b));
       }
     }
+    for (Eigen::Index j = 0; j < d.support_shapes.rows(); ++j) {
+      r.support_uplift[static_cast<size_t>(j)].push_back(d.support_shapes.row(j).dot(d.state.head(d.num_modes)));
+    }
   }
   while (d.next_snapshot < static_cast<long>(d.snapshot_steps.size()) &&
          d.snapshot_steps[static_cast<size_t>(d.next_snapshot)] == d.step_index) {
@@ -316,6 +319,15 @@ SimulationData prepare_simulation(const CatenaryModel& model, const ModalBasis& 
     h.body_displacement.assign(static_cast<size_t>(mp.dynamics->num_bodies()), {});
     for (auto& b : h.body_displacement) b.reserve(num_samples);
     r.pantographs.push_back(std::move(h));
+  }
+  // Contact-wire displacement at the interior span boundaries, sampled with the histories.
+  const int num_supports = std::max(0, model.num_spans() - 1);
+  d.support_shapes.resize(num_supports, N);
+  for (int j = 0; j < num_supports; ++j) {
+    const double x = model.span_boundaries[static_cast<size_t>(j + 1)];
+    r.support_positions.push_back(x);
+    for (int i = 0; i < N; ++i) d.support_shapes(j, i) = modes.shape(i, modes.contact_wire, x);
+    r.support_uplift.emplace_back().reserve(num_samples);
   }
   r.snapshots.resize(d.snapshot_steps.size());
   for (WireSnapshot& s : r.snapshots) {

@@ -195,6 +195,11 @@ TEST(Simulate, SnapshotsAgreeWithTheHistoryAtTheContactPoint) {
   EXPECT_NEAR(r.snapshot_positions[500], 50.0, 1e-9);
   EXPECT_NEAR(snap.wire_displacement[1][500], r.pantographs[0].wire_height[900], 1e-12);
   EXPECT_GT(snap.wire_displacement[1][500], 0.01);  // lifted by about 4 cm in Fig 4.11
+  // The uplift recorded at the towers is the contact wire's displacement there.
+  ASSERT_EQ(r.support_positions.size(), 2u);
+  EXPECT_NEAR(r.snapshot_positions[762], r.support_positions[0], 1e-9);
+  EXPECT_NEAR(r.support_uplift[0][900], snap.wire_displacement[1][762], 1e-12);
+  EXPECT_LT(std::abs(r.support_uplift[0][900]), 0.2 * snap.wire_displacement[1][500]);  // towers are stiff
 }
 
 TEST(Simulate, ContactForceConvergesWithTheStep) {

@@ -35,6 +35,10 @@ struct SimulationResult {
   std::vector<double> snapshot_positions;      ///< m, sample points of the snapshots
   std::vector<std::string> wire_names;         ///< rows of wire_displacement
   std::vector<WireSnapshot> snapshots;         ///< in time order
+  std::vector<double> support_positions;       ///< m, interior span boundaries (towers)
+  /// m, contact-wire displacement at each support, [support][sample], sampled with the
+  /// histories (EN 50317 "uplift at the support").
+  std::vector<std::vector<double>> support_uplift;
   double time_step = 0.0;                      ///< s
   long num_steps = 0;                          ///< steps taken
   double duration = 0.0;                       ///< s

@@ -61,6 +61,7 @@ struct SimulationData {
   std::vector<int> state_offset;      ///< start of each pantograph's state in `state`
   std::vector<long> snapshot_steps;   ///< step index of each requested snapshot, ascending
   Eigen::MatrixXd snapshot_sines;     ///< points x M, sines at the snapshot points
+  Eigen::MatrixXd support_shapes;     ///< supports x N, contact-wire mode shapes at the supports
 
   // Time-varying numbers.
   long step_index = 0;                ///< steps taken
