@@ -137,9 +137,11 @@ std::vector<double> place_points(const Placement& placement,
 CatenaryModel build_catenary(const CatenarySpec& spec) {
   CatenaryModel model;
   model.name = spec.name;
-  if (spec.method != "modal") {
-    fail("catenary.method", '"' + spec.method + '"', "must be \"modal\" (the Fourier-Lagrange model)");
+  if (spec.method != "modal" && spec.method != "fe") {
+    fail("catenary.method", '"' + spec.method + '"',
+         "must be \"modal\" (the Fourier-Lagrange model) or \"fe\" (finite elements)");
   }
+  const bool fe = spec.method == "fe";
   model.span_boundaries = build_span_boundaries(spec.spans);
   model.length = model.span_boundaries.back();
 
@@ -153,8 +155,42 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
     require_positive(key + ".tension_n", w.tension);
     require_positive(key + ".linear_density_kg_m", w.linear_density);
     require_non_negative(key + ".bending_stiffness_n_m2", w.bending_stiffness);
+    if (!std::isfinite(w.height)) fail(key + ".height_m", format_value(w.height), "must be a finite number");
+    const bool partial = !std::isnan(w.start) || !std::isnan(w.end);
+    if (!fe && partial) {
+      fail(key + (std::isnan(w.start) ? ".end_m" : ".start_m"),
+           format_value(std::isnan(w.start) ? w.end : w.start),
+           "the modal method needs every wire over the whole line; leave start_m and end_m unset "
+           "or use method = \"fe\"");
+    }
+    if (!fe && w.contact) {
+      fail(key + ".contact", "true", "the modal method has one contact wire (catenary.contact_wire); use method = \"fe\"");
+    }
   }
   model.wires = spec.wires;
+  // FE: each wire's own extent [start, end] within the line (unset = the line's end).
+  std::vector<std::pair<double, double>> extent;
+  for (size_t i = 0; i < spec.wires.size(); ++i) {
+    const WireSpec& w = spec.wires[i];
+    const std::string key = fmt::format("catenary.wires[{}]", i);
+    const double a = std::isnan(w.start) ? 0.0 : w.start;
+    const double b = std::isnan(w.end) ? model.length : w.end;
+    if (!(a >= 0.0 && a < model.length)) {
+      fail(key + ".start_m", format_value(a), fmt::format("must lie on the line, 0 <= start_m < {} m", format_value(model.length)));
+    }
+    if (!(b > a && b <= model.length)) {
+      fail(key + ".end_m", format_value(b),
+           fmt::format("must lie after start_m ({} m) and on the line (<= {} m)", format_value(a), format_value(model.length)));
+    }
+    extent.emplace_back(a, b);
+  }
+  const auto on_wire = [&](int wire, double x, const std::string& key) {
+    const auto [a, b] = extent[static_cast<size_t>(wire)];
+    if (x < a - 1e-9 || x > b + 1e-9) {
+      fail(key, format_value(x), fmt::format("lies off wire \"{}\", which spans {}..{} m",
+                                             model.wires[static_cast<size_t>(wire)].name, format_value(a), format_value(b)));
+    }
+  };
   model.contact_wire = spec.contact_wire.empty()
                            ? model.num_wires() - 1
                            : find_wire(model, "catenary.contact_wire", spec.contact_wire);
@@ -165,6 +201,7 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
     const int wire = find_wire(model, key + ".wire", s.wire);
     require_positive(key + ".stiffness_n_m", s.stiffness);
     for (double x : place_points(s.placement, model.span_boundaries, key)) {
+      on_wire(wire, x, key);
       model.supports.push_back({wire, -1, x, s.stiffness});
     }
   }
@@ -174,8 +211,35 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
     const int upper = find_wire(model, key + ".upper_wire", d.upper_wire);
     const int lower = find_wire(model, key + ".lower_wire", d.lower_wire);
     if (upper == lower) fail(key + ".lower_wire", '"' + d.lower_wire + '"', "must differ from upper_wire");
-    require_positive(key + ".stiffness_n_m", d.stiffness);
+    if (fe && d.axial_stiffness != 0.0) {
+      // FE: the stiffness follows from EA and the length form-finding gives; not both.
+      require_positive(key + ".axial_stiffness_n", d.axial_stiffness);
+      if (d.stiffness != 0.0) {
+        fail(key + ".stiffness_n_m", format_value(d.stiffness), "give stiffness_n_m or axial_stiffness_n, not both");
+      }
+    } else {
+      require_positive(key + ".stiffness_n_m", d.stiffness);
+    }
+    require_non_negative(key + ".compression_stiffness_n_m", d.compression_stiffness);
+    require_non_negative(key + ".linear_density_kg_m", d.linear_density);
+    if (d.stiffness > 0.0 && d.compression_stiffness > d.stiffness) {
+      fail(key + ".compression_stiffness_n_m", format_value(d.compression_stiffness),
+           fmt::format("must not exceed stiffness_n_m ({} N/m)", format_value(d.stiffness)));
+    }
+    if (!fe) {
+      if (d.slack) fail(key + ".slack", "true", "the modal method is linear: slack droppers need method = \"fe\"");
+      if (d.axial_stiffness != 0.0) {
+        fail(key + ".axial_stiffness_n", format_value(d.axial_stiffness),
+             "the modal method knows no dropper lengths: give stiffness_n_m, or use method = \"fe\"");
+      }
+      if (d.linear_density != 0.0) {
+        fail(key + ".linear_density_kg_m", format_value(d.linear_density),
+             "the modal method smears dropper mass into the wires: leave it 0, or use method = \"fe\"");
+      }
+    }
     for (double x : place_points(d.placement, model.span_boundaries, key)) {
+      on_wire(upper, x, key);
+      on_wire(lower, x, key);
       model.droppers.push_back({upper, lower, x, d.stiffness});
     }
   }
@@ -185,6 +249,7 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
     const int wire = find_wire(model, key + ".wire", m.wire);
     require_positive(key + ".mass_kg", m.mass);
     for (double x : place_points(m.placement, model.span_boundaries, key)) {
+      on_wire(wire, x, key);
       model.point_masses.push_back({wire, x, m.mass});
     }
   }
@@ -207,6 +272,27 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
     fail("catenary.modal.damping_ratio", format_value(modal.damping_ratio), "must be in [0, 1)");
   }
   model.modal = modal;
+
+  const FeSpec& f = spec.fe;
+  if (!(std::isfinite(f.element_length) && f.element_length >= 1e-3 && f.element_length <= 100.0)) {
+    fail("catenary.fe.element_length_m", format_value(f.element_length), "must be in 0.001..100 m");
+  }
+  if (f.mass_matrix != "lumped" && f.mass_matrix != "consistent") {
+    fail("catenary.fe.mass_matrix", '"' + f.mass_matrix + '"', "must be \"lumped\" or \"consistent\"");
+  }
+  if (f.integrator != "hht" && f.integrator != "newmark") {
+    fail("catenary.fe.integrator", '"' + f.integrator + '"', "must be \"hht\" or \"newmark\" (average acceleration)");
+  }
+  if (!(f.alpha >= -1.0 / 3.0 && f.alpha <= 0.0)) {
+    fail("catenary.fe.alpha", format_value(f.alpha), "must be in [-1/3, 0] (HHT-alpha)");
+  }
+  require_non_negative("catenary.fe.rayleigh_alpha_1_s", f.rayleigh_mass);
+  require_non_negative("catenary.fe.rayleigh_beta_s", f.rayleigh_stiffness);
+  require_non_negative("catenary.fe.gravity_m_s2", f.gravity);
+  if (!std::isfinite(f.presag)) fail("catenary.fe.presag_m", format_value(f.presag), "must be a finite number");
+  if (f.max_iterations < 1 || f.max_iterations > 1000) {
+    fail("catenary.fe.max_iterations", std::to_string(f.max_iterations), "must be an integer in 1..1000");
+  }
   return model;
 }
 

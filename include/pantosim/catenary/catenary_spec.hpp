@@ -6,6 +6,7 @@
 /// All quantities are SI inside (m, kg, N, s). The case-file key of each field, with its unit
 /// suffix, is given by visit_fields() below; the same names appear in error messages.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,17 @@ struct Placement {
 };
 
 /// One wire: pinned at x = 0 and x = L, constant tension, uniform density (thesis A.2).
+/// The finite-element method ("fe") also lets a wire span only part of the line, anchored
+/// (pinned) at its own ends, and places it in height (docs/fe-model.md).
 struct WireSpec {
   std::string name;                   ///< unique name, referred to by point elements
   double tension = 0.0;               ///< N, > 0
   double linear_density = 0.0;        ///< kg/m, > 0 (dropper mass smeared in, as the thesis)
   double bending_stiffness = 0.0;     ///< N m^2, >= 0 (EI)
+  double start = std::numeric_limits<double>::quiet_NaN();  ///< m, FE: first end; NaN = x = 0
+  double end = std::numeric_limits<double>::quiet_NaN();    ///< m, FE: last end; NaN = x = L
+  double height = 0.0;                ///< m, FE: design height of the ends and supports
+  bool contact = false;               ///< FE: pantographs touch this wire too (tension sections)
 };
 
 /// Springs from a wire to ground (towers, registration arms): thesis S_j, eq. A.42.
@@ -41,12 +48,17 @@ struct SupportSpec {
   }
 };
 
-/// Springs between two wires (droppers): thesis K_j, eq. A.40.
+/// Springs between two wires (droppers): thesis K_j, eq. A.40. The FE method also models
+/// them as bars that go slack, with their own mass and a stiffness from EA and their length.
 struct DropperSpec {
   std::string upper_wire;             ///< wire at the top of the dropper
   std::string lower_wire;             ///< wire at the bottom of the dropper
-  double stiffness = 0.0;             ///< N/m per dropper, > 0
+  double stiffness = 0.0;             ///< N/m per dropper, > 0 (FE: or give axial_stiffness)
   Placement placement;                ///< where the droppers hang
+  bool slack = false;                 ///< FE: true = stiff in tension only, slack in compression
+  double compression_stiffness = 0.0; ///< N/m, FE: stiffness while slack, 0 <= it <= stiffness
+  double axial_stiffness = 0.0;       ///< N, FE: EA; > 0 gives stiffness EA / (found length)
+  double linear_density = 0.0;        ///< kg/m, FE: dropper mass, lumped half to each end
 };
 
 /// Point masses on a wire (clamps, steady arms); they make the mass matrix non-diagonal.
@@ -64,6 +76,19 @@ struct ModalSpec {
   double damping_ratio = 0.02;        ///< zeta of every kept mode, in [0, 1)
 };
 
+/// How the finite-element model is meshed, loaded and integrated (docs/fe-model.md).
+struct FeSpec {
+  double element_length = 0.25;       ///< m, > 0, longest beam element (0.25 m: 20 Hz content)
+  std::string mass_matrix = "lumped"; ///< "lumped" (diagonal, HRZ) or "consistent" (Hermite)
+  std::string integrator = "hht";     ///< "hht" (HHT-alpha) or "newmark" (average acceleration)
+  double alpha = -0.05;               ///< HHT alpha, in [-1/3, 0]; 0 = average acceleration
+  double rayleigh_mass = 0.0;         ///< 1/s, >= 0, Rayleigh C = a M + b K: the a
+  double rayleigh_stiffness = 0.0;    ///< s, >= 0, Rayleigh C = a M + b K: the b
+  double gravity = 9.81;              ///< m/s^2, >= 0
+  double presag = 0.0;                ///< m, contact-wire pre-sag at mid-span (parabolic)
+  int max_iterations = 30;            ///< dropper-state and contact iterations per step, >= 1
+};
+
 /// The spans from x = 0: either count x length, or a list of lengths (not both).
 struct SpanSpec {
   int count = 0;                      ///< number of equal spans, with `length`
@@ -74,7 +99,7 @@ struct SpanSpec {
 /// The whole line: wires over a common length, point elements, and the modal discretisation.
 struct CatenarySpec {
   std::string name;                   ///< free text, shown in reports
-  std::string method = "modal";       ///< discretisation; "modal" is the thesis method
+  std::string method = "modal";       ///< "modal" (thesis) or "fe" (finite elements)
   SpanSpec spans;                     ///< spans from x = 0; their sum is the length L
   std::vector<WireSpec> wires;        ///< from the top wire down, at least one
   std::string contact_wire;           ///< wire the pantographs touch; empty = the last wire
@@ -82,6 +107,7 @@ struct CatenarySpec {
   std::vector<DropperSpec> droppers;  ///< dropper families
   std::vector<PointMassSpec> point_masses;  ///< point-mass families
   ModalSpec modal;                    ///< discretisation and kept modes
+  FeSpec fe;                          ///< finite-element discretisation (method "fe")
 };
 
 /// Visit every case-file field of a spec with its key. V provides
@@ -107,6 +133,10 @@ template <class V> void visit_fields(V& v, WireSpec& w) {
   v.field("tension_n", w.tension, "tension, N");
   v.field("linear_density_kg_m", w.linear_density, "mass per length, kg/m");
   v.field("bending_stiffness_n_m2", w.bending_stiffness, "bending stiffness EI, N m^2");
+  v.field("start_m", w.start, "FE: position of the wire's first (anchored) end, m; nan = 0");
+  v.field("end_m", w.end, "FE: position of the wire's last (anchored) end, m; nan = line end");
+  v.field("height_m", w.height, "FE: design height of the wire's ends and supports, m");
+  v.field("contact", w.contact, "FE: pantographs also touch this wire (tension sections)");
 }
 
 template <class V> void visit_fields(V& v, SupportSpec& s) {
@@ -120,6 +150,10 @@ template <class V> void visit_fields(V& v, DropperSpec& d) {
   v.field("lower_wire", d.lower_wire, "name of the wire at the dropper's bottom");
   v.field("stiffness_n_m", d.stiffness, "stiffness of each dropper, N/m");
   visit_fields(v, d.placement);
+  v.field("slack", d.slack, "FE: true = tension only, slack in compression");
+  v.field("compression_stiffness_n_m", d.compression_stiffness, "FE: stiffness while slack, N/m");
+  v.field("axial_stiffness_n", d.axial_stiffness, "FE: EA, N; stiffness = EA / found length");
+  v.field("linear_density_kg_m", d.linear_density, "FE: dropper mass per length, kg/m");
 }
 
 template <class V> void visit_fields(V& v, PointMassSpec& m) {
@@ -135,9 +169,21 @@ template <class V> void visit_fields(V& v, ModalSpec& m) {
   v.field("damping_ratio", m.damping_ratio, "modal damping ratio of every kept mode");
 }
 
+template <class V> void visit_fields(V& v, FeSpec& f) {
+  v.field("element_length_m", f.element_length, "longest beam element, m");
+  v.field("mass_matrix", f.mass_matrix, "\"lumped\" or \"consistent\"");
+  v.field("integrator", f.integrator, "\"hht\" or \"newmark\"");
+  v.field("alpha", f.alpha, "HHT alpha in [-1/3, 0]");
+  v.field("rayleigh_alpha_1_s", f.rayleigh_mass, "Rayleigh damping C = a M + b K: a, 1/s");
+  v.field("rayleigh_beta_s", f.rayleigh_stiffness, "Rayleigh damping C = a M + b K: b, s");
+  v.field("gravity_m_s2", f.gravity, "gravity, m/s^2");
+  v.field("presag_m", f.presag, "contact-wire pre-sag at mid-span, m");
+  v.field("max_iterations", f.max_iterations, "dropper-state and contact iterations per step");
+}
+
 template <class V> void visit_fields(V& v, CatenarySpec& c) {
   v.field("name", c.name, "free text shown in reports");
-  v.field("method", c.method, "discretisation: \"modal\"");
+  v.field("method", c.method, "discretisation: \"modal\" or \"fe\"");
   v.field("contact_wire", c.contact_wire, "wire the pantographs touch (default: the last wire)");
   v.table("spans", c.spans);
   v.tables("wires", c.wires);
@@ -145,6 +191,7 @@ template <class V> void visit_fields(V& v, CatenarySpec& c) {
   v.tables("droppers", c.droppers);
   v.tables("point_masses", c.point_masses);
   v.table("modal", c.modal);
+  v.table("fe", c.fe);
 }
 
 }  // namespace pantosim

@@ -1,0 +1,421 @@
+/// \file
+/// pantosim assess: run one case and judge each pantograph's current collection by the
+/// standard statistics (EN 50317 practice: contact force filtered to 0-20 Hz, over the case's
+/// window or the central spans) and the EN 50367-style criteria. Parsing and printing only:
+/// every number comes from the library (analysis/standard_statistics.hpp, analysis/en50367.hpp).
+///
+///   pantosim assess CASE [--set K=V]... [--json] [--edge-spans N] [--cutoff-hz F]
+///                        [--filter-order N] [--arc-ms T] [--force-tolerance PCT]
+///
+/// The verdict is a result, not an error: the exit code is 0 whether it passes or fails.
+/// main.cpp registers the command with add_assess_command().
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "pantosim/analysis/en50367.hpp"
+#include "pantosim/analysis/standard_statistics.hpp"
+#include "pantosim/catenary/catenary_model.hpp"
+#include "pantosim/error.hpp"
+#include "pantosim/io/case.hpp"
+#include "pantosim/study/run_case.hpp"
+
+namespace pantosim::cli {
+
+/// Add the `assess` subcommand to `app`; the returned function runs it (call it only when the
+/// subcommand was given, inside main's error handling: it throws InputError, SimulationError).
+std::function<int()> add_assess_command(CLI::App& app);
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+struct AssessCommandOptions {
+  std::string file;                   ///< case file
+  std::vector<std::string> sets;      ///< --set texts, in order
+  bool json = false;
+  int edge_spans = 1;                 ///< spans skipped at each end when the case has no window
+  double cutoff_hz = LowPassOptions{}.cutoff_hz;
+  int filter_order = LowPassOptions{}.order;
+  double arc_ms = 1e3 * StandardOptions{}.arc_threshold;
+  double force_tolerance_percent = 100.0 * AssessOptions{}.mean_force_tolerance;
+};
+
+/// Run `body`; an InputError leaving it names the command-line option when its key is one
+/// of the statistics' own (not a case key), and otherwise gets its file and line in `c`.
+template <class F> auto located(const Case& c, F&& body) {
+  static const std::map<std::string, std::string> kOptionOf = {
+      {"filter.cutoff_hz", "--cutoff-hz"},
+      {"filter.order", "--filter-order"},
+      {"statistics.arc_threshold_s", "--arc-ms"},
+      {"statistics.num_edge_spans", "--edge-spans"},
+      {"assess.mean_force_tolerance", "--force-tolerance"},
+  };
+  try {
+    return body();
+  } catch (InputError& e) {
+    if (const auto it = kOptionOf.find(e.key()); it != kOptionOf.end()) {
+      throw InputError(it->second, e.value(), e.valid());
+    }
+    locate(e, c);
+    throw;
+  }
+}
+
+bool window_is_set(const StatisticsWindow& w) {
+  return !std::isnan(w.x_min) || !std::isnan(w.x_max) || !std::isnan(w.t_min) ||
+         !std::isnan(w.t_max);
+}
+
+std::string bound(double v, const char* unit) {
+  return std::isnan(v) ? std::string("-") : fmt::format("{:.1f} {}", v, unit);
+}
+
+/// The window as it was asked for: by position or by time, open bounds as "-".
+std::string window_text(const StatisticsWindow& w) {
+  if (!std::isnan(w.x_min) || !std::isnan(w.x_max)) {
+    return fmt::format("x from {} to {}", bound(w.x_min, "m"), bound(w.x_max, "m"));
+  }
+  return fmt::format("t from {} to {}", bound(w.t_min, "s"), bound(w.t_max, "s"));
+}
+
+std::string ordinal(int n) {
+  const int tens = n % 100;
+  const char* suffix = (tens >= 11 && tens <= 13) ? "th"
+                       : n % 10 == 1             ? "st"
+                       : n % 10 == 2             ? "nd"
+                       : n % 10 == 3             ? "rd"
+                                                 : "th";
+  return fmt::format("{}{}", n, suffix);
+}
+
+/// Rows of text cells printed in columns padded to their widest cell; the first column left-
+/// aligned (labels), the others right-aligned (numbers), except the last (free text).
+void print_columns(const std::vector<std::vector<std::string>>& rows, int indent) {
+  std::vector<std::size_t> width;
+  for (const auto& row : rows) {
+    for (std::size_t i = 0; i + 1 < row.size(); ++i) {
+      if (i >= width.size()) width.push_back(0);
+      width[i] = std::max(width[i], row[i].size());
+    }
+  }
+  for (const auto& row : rows) {
+    std::string line(static_cast<std::size_t>(indent), ' ');
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i > 0) line += "  ";
+      if (i + 1 == row.size()) {
+        line += row[i];
+      } else if (i == 0) {
+        line += fmt::format("{:<{}}", row[i], width[i]);
+      } else {
+        line += fmt::format("{:>{}}", row[i], width[i]);
+      }
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    fmt::print("{}\n", line);
+  }
+}
+
+void print_field(int indent, std::string_view label, const std::string& value) {
+  fmt::print("{:{}}{:<{}}{}\n", "", indent, label, 19 - indent, value);
+}
+
+std::string at(const ForceExtremum& e) {
+  return fmt::format("at t = {:.3f} s, x = {:.1f} m", e.time, e.position);
+}
+
+std::string newtons(double v) { return fmt::format("{:.1f} N", v); }
+
+/// A figure of a criterion in its unit: forces to 0.1 N, percentages to 0.01 %.
+std::string criterion_number(const Criterion& c, double v) {
+  return c.unit == "%" ? fmt::format("{:.2f}", v) : fmt::format("{:.1f}", v);
+}
+
+/// The limit of a criterion as text, e.g. "97.9 .. 119.7 N", "<= 32.6 N", "> 0.0 N".
+std::string limit_text(const Criterion& c) {
+  const bool lo = !std::isnan(c.lower);
+  const bool hi = !std::isnan(c.upper);
+  if (lo && hi) {
+    return fmt::format("{} .. {} {}", criterion_number(c, c.lower), criterion_number(c, c.upper),
+                       c.unit);
+  }
+  if (lo) return fmt::format("{} {} {}", c.strict_lower ? ">" : ">=", criterion_number(c, c.lower), c.unit);
+  if (hi) return fmt::format("<= {} {}", criterion_number(c, c.upper), c.unit);
+  return "-";
+}
+
+void print_statistics(const StandardStatistics& s) {
+  print_field(2, "window",
+              fmt::format("t = {:.3f} to {:.3f} s, x = {:.1f} to {:.1f} m ({} samples, "
+                          "dt = {} s)",
+                          s.window_start_time, s.window_end_time, s.window_start_position,
+                          s.window_end_position, s.num_samples, format_value(s.sample_interval)));
+  std::vector<std::vector<std::string>> rows = {
+      {"statistic", "value", "where / note"},
+      {"mean Fm", newtons(s.mean), "filtered"},
+      {"std sigma", newtons(s.std), "filtered"},
+      {"statistical max", newtons(s.statistical_max), "Fm + 3 sigma"},
+      {"statistical min", newtons(s.statistical_min), "Fm - 3 sigma"},
+      {"max, filtered", newtons(s.max_filtered.value), at(s.max_filtered)},
+      {"min, filtered", newtons(s.min_filtered.value), at(s.min_filtered)},
+      {"max, raw", newtons(s.max_raw.value), at(s.max_raw)},
+      {"min, raw", newtons(s.min_raw.value), at(s.min_raw)},
+      {"mean, raw", newtons(s.mean_raw), ""},
+      {"std, raw", newtons(s.std_raw), ""},
+  };
+  if (s.num_supports_in_window > 0) {
+    rows.push_back({"uplift at support", fmt::format("{:.1f} mm", 1e3 * s.max_support_uplift),
+                    fmt::format("at x = {:.1f} m, t = {:.3f} s (max of {} support{} in the window)",
+                                s.max_support_uplift_position, s.max_support_uplift_time,
+                                s.num_supports_in_window,
+                                s.num_supports_in_window == 1 ? "" : "s")});
+  } else {
+    rows.push_back({"uplift at support", "-", "no support in the window"});
+  }
+  rows.push_back({"loss of contact", fmt::format("{:.2f} %", s.loss_of_contact_percent),
+                  fmt::format("{} separation{}", s.separations.size(),
+                              s.separations.size() == 1 ? "" : "s")});
+  rows.push_back({"NQ", fmt::format("{:.2f} %", s.nq_percent),
+                  fmt::format("{} arc{} of >= {:g} ms, {:.1f} ms in the window", s.num_arcs,
+                              s.num_arcs == 1 ? "" : "s", 1e3 * s.arc_threshold,
+                              1e3 * s.arcing_time)});
+  fmt::print("\n");
+  print_columns(rows, 2);
+  if (!s.separations.empty()) {
+    fmt::print("\n");
+    std::vector<std::vector<std::string>> events = {
+        {"separation", "t_s", "x_m", "duration_ms", "in_window_ms", "arc"}};
+    for (std::size_t i = 0; i < s.separations.size(); ++i) {
+      const Separation& e = s.separations[i];
+      events.push_back({fmt::format("{}", i + 1), fmt::format("{:.3f}", e.start_time),
+                        fmt::format("{:.1f}", e.start_position),
+                        fmt::format("{:.1f}", 1e3 * e.duration),
+                        fmt::format("{:.1f}", 1e3 * e.duration_in_window),
+                        e.arcing ? "arc" : "-"});
+    }
+    print_columns(events, 2);
+  }
+}
+
+void print_verdict(const Verdict& v) {
+  fmt::print("\n");
+  std::vector<std::vector<std::string>> rows = {
+      {"EN 50367 (AC)", "value", "limit", "grade", "result"}};
+  for (const Criterion& c : v.criteria) {
+    rows.push_back({c.name, criterion_number(c, c.value) + " " + c.unit, limit_text(c), c.grade, c.pass ? "PASS" : "FAIL"});
+  }
+  rows.push_back({"verdict", "", "", "", v.pass ? "PASS" : "FAIL"});
+  print_columns(rows, 2);
+  fmt::print("  target Fm {:.1f} N at {:.1f} km/h (0.00097 v^2 + 70, grade M/H); Fm is {:+.1f} % "
+             "from it\n",
+             v.target_mean_force, 3.6 * v.speed, 100.0 * v.mean_force_deviation);
+}
+
+json extremum_json(const ForceExtremum& e) {
+  return {{"value_n", e.value}, {"t_s", e.time}, {"x_m", e.position}};
+}
+
+json statistics_json(const StandardStatistics& s) {
+  json separations = json::array();
+  for (const Separation& e : s.separations) {
+    separations.push_back({{"start_time_s", e.start_time},
+                           {"start_position_m", e.start_position},
+                           {"duration_s", e.duration},
+                           {"duration_in_window_s", e.duration_in_window},
+                           {"arcing", e.arcing}});
+  }
+  // NaN (no support in the window) is written as null.
+  return {{"window_start_s", s.window_start_time},
+          {"window_end_s", s.window_end_time},
+          {"window_start_m", s.window_start_position},
+          {"window_end_m", s.window_end_position},
+          {"window_duration_s", s.window_duration},
+          {"num_samples", s.num_samples},
+          {"sample_interval_s", s.sample_interval},
+          {"cutoff_hz", s.cutoff},
+          {"filter_order", s.filter_order},
+          {"static_uplift_n", s.static_uplift},
+          {"mean_n", s.mean},
+          {"std_n", s.std},
+          {"statistical_max_n", s.statistical_max},
+          {"statistical_min_n", s.statistical_min},
+          {"max_filtered", extremum_json(s.max_filtered)},
+          {"min_filtered", extremum_json(s.min_filtered)},
+          {"mean_raw_n", s.mean_raw},
+          {"std_raw_n", s.std_raw},
+          {"max_raw", extremum_json(s.max_raw)},
+          {"min_raw", extremum_json(s.min_raw)},
+          {"num_supports_in_window", s.num_supports_in_window},
+          {"max_support_uplift_m", s.max_support_uplift},
+          {"max_support_uplift_x_m", s.max_support_uplift_position},
+          {"max_support_uplift_t_s", s.max_support_uplift_time},
+          {"loss_of_contact_percent", s.loss_of_contact_percent},
+          {"separations", separations},
+          {"arc_threshold_s", s.arc_threshold},
+          {"num_arcs", s.num_arcs},
+          {"arcing_time_s", s.arcing_time},
+          {"nq_percent", s.nq_percent}};
+}
+
+json verdict_json(const Verdict& v) {
+  json criteria = json::array();
+  for (const Criterion& c : v.criteria) {
+    criteria.push_back({{"id", c.id},
+                        {"name", c.name},
+                        {"rule", c.rule},
+                        {"unit", c.unit},
+                        {"value", c.value},
+                        {"lower", c.lower},
+                        {"upper", c.upper},
+                        {"strict_lower", c.strict_lower},
+                        {"grade", c.grade},
+                        {"reconstruction", c.reconstruction()},
+                        {"pass", c.pass}});
+  }
+  return {{"pass", v.pass},
+          {"target_mean_force_n", v.target_mean_force},
+          {"mean_force_deviation", v.mean_force_deviation},
+          {"criteria", criteria}};
+}
+
+json window_json(const StatisticsWindow& w, bool from_case, int edge_spans) {
+  return {{"source", from_case ? "case" : "central_spans"},
+          {"num_edge_spans", from_case ? json(nullptr) : json(edge_spans)},
+          {"x_min_m", w.x_min},
+          {"x_max_m", w.x_max},
+          {"t_min_s", w.t_min},
+          {"t_max_s", w.t_max}};
+}
+
+int run_assess(const AssessCommandOptions& o) {
+  CaseSource source;
+  source.file = o.file;
+  for (const std::string& s : o.sets) source.overrides.push_back(parse_override(s));
+  const Case c = load_case(source);
+
+  StandardOptions options;
+  options.filter.cutoff_hz = o.cutoff_hz;
+  options.filter.order = o.filter_order;
+  options.arc_threshold = 1e-3 * o.arc_ms;
+  options.num_edge_spans = o.edge_spans;
+  AssessOptions limits;
+  limits.mean_force_tolerance = 1e-2 * o.force_tolerance_percent;
+
+  // Everything that can be checked before the run: the window (the case's, or the central
+  // spans of its line) and the sampling of the history against the filter.
+  const bool window_from_case = window_is_set(c.run.window);
+  located(c, [&] {
+    if (window_from_case) {
+      options.window = c.run.window;
+    } else {
+      options.window =
+          central_spans_window(build_catenary(c.catenary).span_boundaries, o.edge_spans);
+    }
+    const double sampling = c.run.output_interval > 0.0 ? c.run.output_interval : c.run.time_step;
+    if (sampling > 0.0 && std::isfinite(sampling)) check_standard_options(sampling, options);
+  });
+
+  const CaseResult result = run_case(c);
+  std::vector<StandardStatistics> statistics;
+  std::vector<Verdict> verdicts;
+  located(c, [&] {
+    for (const PantographHistory& h : result.simulation.pantographs) {
+      statistics.push_back(standard_statistics(h, result.simulation, options));
+      verdicts.push_back(assess_en50367(statistics.back(), c.run.speed, limits));
+    }
+  });
+  bool pass = true;
+  for (const Verdict& v : verdicts) pass = pass && v.pass;
+
+  const auto name_of = [&result](std::size_t i) {
+    const std::string& name = result.simulation.pantographs[i].name;
+    return name.empty() ? fmt::format("pantographs[{}]", i) : name;
+  };
+  if (o.json) {
+    json pantographs = json::array();
+    for (std::size_t i = 0; i < statistics.size(); ++i) {
+      pantographs.push_back({{"name", name_of(i)},
+                             {"statistics", statistics_json(statistics[i])},
+                             {"verdict", verdict_json(verdicts[i])}});
+    }
+    const json doc = {{"case", c.source},
+                      {"speed_kmh", 3.6 * c.run.speed},
+                      {"speed_m_s", c.run.speed},
+                      {"window", window_json(options.window, window_from_case, o.edge_spans)},
+                      {"filter",
+                       {{"type", "butterworth"},
+                        {"order", options.filter.order},
+                        {"cutoff_hz", options.filter.cutoff_hz},
+                        {"zero_phase", true}}},
+                      {"pantographs", pantographs},
+                      {"pass", pass}};
+    fmt::print("{}\n", doc.dump(2));
+    return 0;
+  }
+
+  print_field(0, "case", c.source);
+  print_field(0, "speed", fmt::format("{:.1f} km/h ({:.2f} m/s)", 3.6 * c.run.speed, c.run.speed));
+  print_field(0, "window",
+              window_from_case
+                  ? fmt::format("{} (the case's run.window)", window_text(options.window))
+                  : fmt::format("{} (central spans: {} span{} skipped at each end)",
+                                window_text(options.window), o.edge_spans,
+                                o.edge_spans == 1 ? "" : "s"));
+  print_field(0, "filter",
+              fmt::format("Butterworth, {} order, {:g} Hz, forward and backward (zero phase)",
+                          ordinal(options.filter.order), options.filter.cutoff_hz));
+  for (std::size_t i = 0; i < statistics.size(); ++i) {
+    fmt::print("\n");
+    print_field(0, "pantograph", name_of(i));
+    print_statistics(statistics[i]);
+    print_verdict(verdicts[i]);
+  }
+  fmt::print("\n{}: {}\n"
+             "grades: H two public sources agree, M one source, L one derivative source, ? none "
+             "found;\nevery limit not graded H is a reconstruction (docs/statistics.md)\n",
+             statistics.size() == 1 ? "verdict" : "verdict, all pantographs",
+             pass ? "PASS" : "FAIL");
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_assess_command(CLI::App& app) {
+  auto o = std::make_shared<AssessCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "assess", "run a case and judge it by the standard statistics and EN 50367-style criteria");
+  cmd->add_option("CASE", o->file, "case file (TOML)")->check(CLI::ExistingFile)->required();
+  cmd->add_option("--set", o->sets, "override a case key, e.g. run.speed_kmh=225 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  cmd->add_flag("--json", o->json, "print the statistics and verdicts as JSON only");
+  cmd->add_option("--edge-spans", o->edge_spans,
+                  "spans skipped at each end when the case has no run.window")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--cutoff-hz", o->cutoff_hz, "low-pass cut-off of the contact force, Hz")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--filter-order", o->filter_order, "Butterworth order of one pass")
+      ->check(CLI::Range(1, kMaxFilterOrder))
+      ->capture_default_str();
+  cmd->add_option("--arc-ms", o->arc_ms, "shortest separation counted as an arc, ms")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--force-tolerance", o->force_tolerance_percent,
+                  "band of the mean force around the EN 50367 target, % (a reconstruction)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  return [o] { return run_assess(*o); };
+}
+
+}  // namespace pantosim::cli

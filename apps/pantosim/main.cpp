@@ -1,0 +1,549 @@
+/// \file
+/// The pantosim command line: parses arguments, calls the library, prints and writes. No physics
+/// here: every number comes from the library; this file only formats it.
+///
+///   pantosim run    [CASE] [--set K=V]... [--json] [--out DIR] [--quiet]
+///   pantosim modes  CASE   [--set K=V]... [--json] [--shapes FILE.csv] [--convergence]
+///   pantosim sweep  [CASE] --vary K=...  [--vary ...] [-j N] [--set K=V]... [--out DIR]
+///                          [--json] [--quiet]
+///   pantosim check  CASE   [--set K=V]...
+///   pantosim assess CASE   [--set K=V]... [--json] [options]   (assess.cpp, docs/statistics.md)
+///
+/// Exit codes: 0 ok; 2 bad input (case errors, command-line errors, missing files, a failed
+/// sweep point); 3 the simulation failed (SimulationError); 1 anything else. Errors print one
+/// line "pantosim: error: <message>" on stderr, and nothing is written when one happens.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "pantosim/catenary/catenary_model.hpp"
+#include "pantosim/catenary/modes.hpp"
+#include "pantosim/error.hpp"
+#include "pantosim/io/case.hpp"
+#include "pantosim/io/writers.hpp"
+#include "pantosim/study/run_case.hpp"
+#include "pantosim/study/sweep.hpp"
+
+// pantosim assess lives in assess.cpp: it adds its subcommand and returns how to run it.
+namespace pantosim::cli {
+std::function<int()> add_assess_command(CLI::App& app);
+}
+
+namespace {
+
+using namespace pantosim;
+namespace fs = std::filesystem;
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitInput = 2;
+constexpr int kExitSimulation = 3;
+
+// ---- options ---------------------------------------------------------------------------------
+
+/// What every command that reads a case takes.
+struct CaseOptions {
+  std::string file;                   ///< case file; empty = the built-in default
+  std::vector<std::string> sets;      ///< --set texts, in order
+};
+
+struct RunOptions {
+  CaseOptions input;
+  bool json = false;
+  std::string out_dir;
+  bool quiet = false;
+};
+
+struct ModesOptions {
+  CaseOptions input;
+  bool json = false;
+  std::string shapes_file;
+  bool convergence = false;
+};
+
+struct SweepOptions {
+  CaseOptions input;
+  std::vector<std::string> vary;
+  int jobs = 0;
+  std::string out_dir;
+  bool json = false;
+  bool quiet = false;
+};
+
+void add_case_options(CLI::App& cmd, CaseOptions& o, bool case_required) {
+  auto* file = cmd.add_option("CASE", o.file,
+                              case_required ? "case file (TOML)"
+                                            : "case file (TOML); default: the built-in thesis "
+                                              "baseline case");
+  file->check(CLI::ExistingFile);
+  if (case_required) file->required();
+  cmd.add_option("--set", o.sets, "override a case key, e.g. run.speed_kmh=225 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
+CaseSource case_source(const CaseOptions& o) {
+  CaseSource source;
+  source.file = o.file;
+  for (const std::string& s : o.sets) source.overrides.push_back(parse_override(s));
+  return source;
+}
+
+// ---- small helpers ---------------------------------------------------------------------------
+
+/// Run `body`; an InputError leaving it gets the file and line of its key in `c`.
+template <class F> auto located(const Case& c, F&& body) {
+  try {
+    return body();
+  } catch (InputError& e) {
+    locate(e, c);
+    throw;
+  }
+}
+
+/// An output directory must be a directory or not exist yet (checked before any work).
+void check_output_dir(const std::string& dir, const char* option) {
+  if (dir.empty()) throw InputError(option, "", "a directory path");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw InputError(option, dir, "a directory (existing or to be created), not a file");
+  }
+}
+
+/// An output file must be in an existing directory and not be a directory itself.
+void check_output_file(const std::string& file, const char* option) {
+  const fs::path path(file);
+  std::error_code ec;
+  if (file.empty() || fs::is_directory(path, ec)) {
+    throw InputError(option, file, "a file path (not a directory)");
+  }
+  const fs::path parent = path.parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    throw InputError(option, file, "a file in an existing directory");
+  }
+}
+
+void warn(const std::string& message) { fmt::print(stderr, "pantosim: warning: {}\n", message); }
+
+/// Warn when the run is at or above the contact wire's wave speed, the bound of every critical
+/// speed estimate the thesis cites (Chapter 1); the run itself goes ahead.
+void warn_if_supercritical(const CatenaryModel& model, const RunConfig& run) {
+  const double wave = model.contact_wave_speed();
+  if (run.speed >= wave) {
+    warn(fmt::format("the speed {:.1f} km/h is at or above the wave speed of the contact wire, "
+                     "{:.1f} km/h ({:.1f} m/s)",
+                     run.speed * 3.6, wave * 3.6, wave));
+  }
+}
+
+/// A progress line on stderr, rewritten in place; only when stderr is a terminal.
+class ProgressLine {
+ public:
+  ProgressLine(bool enabled, std::string label)
+      : enabled_(enabled && ::isatty(::fileno(stderr)) == 1), label_(std::move(label)) {}
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+  ~ProgressLine() { clear(); }
+
+  /// A fraction of the work in [0, 1].
+  void fraction(double f) {
+    const int percent = f >= 0.0 ? static_cast<int>(100.0 * std::min(f, 1.0)) : 0;
+    if (!enabled_ || percent == last_) return;
+    last_ = percent;
+    fmt::print(stderr, "\r{} {:3d}%", label_, percent);
+    std::fflush(stderr);
+  }
+  /// `done` of `total` items.
+  void count(int done, int total) {
+    if (!enabled_ || done == last_) return;
+    last_ = done;
+    fmt::print(stderr, "\r{} {}/{}", label_, done, total);
+    std::fflush(stderr);
+  }
+  /// Erase the line (before anything else is printed).
+  void clear() {
+    if (enabled_ && last_ >= 0) {
+      fmt::print(stderr, "\r\033[K");
+      std::fflush(stderr);
+    }
+    last_ = -1;
+  }
+
+ private:
+  bool enabled_;
+  std::string label_;
+  int last_ = -1;
+};
+
+std::string seconds(double t) { return fmt::format("{:.3f} s", t); }
+
+/// Text of a table: columns padded to their widest cell and right-aligned (numbers line up).
+/// With `free_text_last`, the last cell of each row (a status or an error message, which may
+/// come early in a short row) is printed as it is and does not widen its column.
+class Table {
+ public:
+  explicit Table(std::vector<std::string> header, bool free_text_last = false)
+      : free_text_last_(free_text_last) {
+    rows_.push_back(std::move(header));
+  }
+  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  void print(std::FILE* out) const {
+    std::vector<std::size_t> width;
+    for (const auto& row : rows_) {
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        if (i >= width.size()) width.push_back(0);
+        if (!is_free_text(row, i)) width[i] = std::max(width[i], row[i].size());
+      }
+    }
+    for (const auto& row : rows_) {
+      std::string line;
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        if (i > 0) line += "  ";
+        line += is_free_text(row, i) ? row[i] : fmt::format("{:>{}}", row[i], width[i]);
+      }
+      fmt::print(out, "{}\n", line);
+    }
+  }
+
+ private:
+  bool is_free_text(const std::vector<std::string>& row, std::size_t i) const {
+    return free_text_last_ && i + 1 == row.size() && &row != &rows_.front();
+  }
+  std::vector<std::vector<std::string>> rows_;
+  bool free_text_last_;
+};
+
+/// One "label  value" line of a summary, labels in a column of their own.
+void print_field(int indent, std::string_view label, const std::string& value) {
+  fmt::print("{:{}}{:<{}}{}\n", "", indent, label, 19 - indent, value);
+}
+
+/// Print the one error line and give the exit code.
+int error_exit(int code, const std::string& message) {
+  std::fflush(stdout);
+  fmt::print(stderr, "pantosim: error: {}\n", message);
+  return code;
+}
+
+// ---- run -------------------------------------------------------------------------------------
+
+void print_contact(const ContactStatistics& s) {
+  print_field(2, "window", fmt::format("{} to {} ({} samples)", seconds(s.window_start_time),
+                                       seconds(s.window_end_time), s.num_samples));
+  print_field(2, "static uplift", fmt::format("{:.1f} N", s.static_uplift));
+  print_field(2, "high",
+              fmt::format("{:.1f} N at t = {}, x = {:.1f} m", s.max, seconds(s.t_max), s.x_max));
+  print_field(2, "low",
+              fmt::format("{:.1f} N at t = {}, x = {:.1f} m", s.min, seconds(s.t_min), s.x_min));
+  print_field(2, "mean", fmt::format("{:.1f} N", s.mean));
+  print_field(2, "std", fmt::format("{:.1f} N", s.std));
+  print_field(2, "variation", fmt::format("{:.1f} %", s.percent_variation));
+  if (!s.loss_of_contact) {
+    print_field(2, "loss of contact", "none");
+    return;
+  }
+  print_field(2, "loss of contact",
+              fmt::format("{} event{}, {:.2f} % of the window", s.loss_events.size(),
+                          s.loss_events.size() == 1 ? "" : "s", 100.0 * s.loss_fraction));
+  for (const LossOfContactEvent& e : s.loss_events) {
+    print_field(2, "", fmt::format("at t = {}, x = {:.1f} m, for {}", seconds(e.start_time),
+                                   e.start_position, seconds(e.duration)));
+  }
+}
+
+void print_summary(const Case& c, const CaseResult& r) {
+  const CatenaryModel& m = r.model;
+  auto plural = [](int n, const char* word) {
+    return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
+  };
+  print_field(0, "case", c.source);
+  const std::string method =
+      c.catenary.method == "modal"
+          ? fmt::format("{} (M = {})", plural(r.modes.num_modes(), "mode"), r.modes.sine_terms)
+          : fmt::format("method {}", c.catenary.method);
+  print_field(0, "catenary",
+              fmt::format("{}{}{:.1f} m, {}, {}, {}", m.name, m.name.empty() ? "" : ": ", m.length,
+                          plural(m.num_spans(), "span"), plural(m.num_wires(), "wire"), method));
+  print_field(0, "wave speed",
+              fmt::format("{:.1f} m/s ({:.1f} km/h), contact wire", m.contact_wave_speed(),
+                          m.contact_wave_speed() * 3.6));
+  print_field(0, "speed", fmt::format("{:.1f} km/h ({:.2f} m/s)", c.run.speed * 3.6, c.run.speed));
+  print_field(0, "run",
+              fmt::format("{} s steps, {} ({} steps)", format_value(r.simulation.time_step),
+                          seconds(r.simulation.duration), r.simulation.num_steps));
+  for (std::size_t i = 0; i < r.simulation.pantographs.size(); ++i) {
+    const PantographHistory& h = r.simulation.pantographs[i];
+    print_field(0, "pantograph", h.name.empty() ? fmt::format("pantographs[{}]", i) : h.name);
+    if (i < r.statistics.size()) print_contact(r.statistics[i]);
+  }
+}
+
+int command_run(const RunOptions& o) {
+  if (!o.out_dir.empty()) check_output_dir(o.out_dir, "--out");
+  const Case c = load_case(case_source(o.input));
+  CaseResult result;
+  {
+    ProgressLine progress(!o.quiet, "pantosim: running");
+    result = run_case(c, [&progress](double f) { progress.fraction(f); });
+  }
+  warn_if_supercritical(result.model, c.run);
+  if (!o.out_dir.empty()) write_output_files(o.out_dir, run_output_files(c, result));
+  if (o.json) {
+    fmt::print("{}", summary_json(c, result));
+  } else {
+    print_summary(c, result);
+    if (!o.out_dir.empty() && !o.quiet) print_field(0, "results", o.out_dir);
+  }
+  return kExitOk;
+}
+
+// ---- modes -----------------------------------------------------------------------------------
+
+/// The kept frequencies at M, 2M, 4M, 8M sine terms side by side, with the change relative to
+/// the finest level computed.
+void print_convergence(const std::vector<ModalBasis>& levels) {
+  std::vector<std::string> header = {"mode"};
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    header.push_back(fmt::format("M={} Hz", levels[l].sine_terms));
+    if (l + 1 < levels.size()) header.push_back("change");
+  }
+  Table table(header);
+  const ModalBasis& finest = levels.back();
+  for (int i = 0; i < levels.front().num_modes(); ++i) {
+    std::vector<std::string> row = {fmt::format("{}", i + 1)};
+    const bool in_finest = i < finest.num_modes();
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      const bool here = i < levels[l].num_modes();
+      row.push_back(here ? fmt::format("{:.4f}", levels[l].frequency_hz(i)) : "-");
+      if (l + 1 < levels.size()) {
+        row.push_back(here && in_finest
+                          ? fmt::format("{:+.2f}%", 100.0 *
+                                                        (levels[l].frequency_hz(i) -
+                                                         finest.frequency_hz(i)) /
+                                                        finest.frequency_hz(i))
+                          : "-");
+      }
+    }
+    table.add(row);
+  }
+  fmt::print("\nconvergence in sine terms (change relative to M = {}):\n", finest.sine_terms);
+  table.print(stdout);
+}
+
+int command_modes(const ModesOptions& o) {
+  if (!o.shapes_file.empty()) check_output_file(o.shapes_file, "--shapes");
+  const Case c = load_case(case_source(o.input));
+  if (c.catenary.method != "modal") {
+    InputError e("catenary.method", c.catenary.method,
+                 "\"modal\": pantosim modes lists the Fourier-Lagrange modes of the modal method");
+    locate(e, c);
+    throw e;
+  }
+  const auto [model, modes] = located(c, [&c] {
+    CatenaryModel built = build_catenary(c.catenary);
+    ModalBasis basis = compute_modes(built);
+    return std::pair{std::move(built), std::move(basis)};
+  });
+
+  // Refinements: the same line at 2M, 4M, 8M sine terms. A level the library refuses (too
+  // many terms, too few physical modes) ends the study there.
+  std::vector<ModalBasis> refinements;
+  if (o.convergence) {
+    for (int factor : {2, 4, 8}) {
+      ModalSpec spec = model.modal;
+      spec.sine_terms = factor * modes.sine_terms;
+      try {
+        refinements.push_back(compute_modes(model, spec));
+      } catch (const InputError& e) {
+        warn(fmt::format("convergence stops at M = {}: {}", spec.sine_terms / 2, e.what()));
+        break;
+      }
+    }
+  }
+  if (!o.shapes_file.empty()) write_file_atomic(o.shapes_file, mode_shapes_csv(model, modes));
+
+  if (o.json) {
+    fmt::print("{}", modes_json(modes, refinements));
+    return kExitOk;
+  }
+  print_field(0, "case", c.source);
+  print_field(0, "catenary", model.name);
+  fmt::print("kept {} of {} physical modes ({} candidates, M = {} sine terms per wire; "
+             "spurious above {:.1f} Hz)\n\n",
+             modes.num_modes(), modes.num_physical, modes.num_candidates, modes.sine_terms,
+             modes.spurious_threshold);
+  Table table({"mode", "frequency_hz", "modal_mass_kg"});
+  for (int i = 0; i < modes.num_modes(); ++i) {
+    table.add({fmt::format("{}", i + 1), fmt::format("{:.4f}", modes.frequency_hz(i)),
+               fmt::format("{:.3f}", modes.modal_mass(i))});
+  }
+  table.print(stdout);
+  if (o.convergence) {
+    std::vector<ModalBasis> levels = {modes};
+    levels.insert(levels.end(), refinements.begin(), refinements.end());
+    print_convergence(levels);
+  }
+  return kExitOk;
+}
+
+// ---- sweep -----------------------------------------------------------------------------------
+
+void print_sweep(const std::vector<Vary>& vary, const std::vector<SweepPoint>& points) {
+  std::vector<std::string> header;
+  for (const Vary& v : vary) header.push_back(v.key);
+  for (const char* h : {"high_n", "low_n", "variation_%", "contact"}) header.emplace_back(h);
+  Table table(header, true);
+  for (const SweepPoint& p : points) {
+    std::vector<std::string> row;
+    for (const Override& ov : p.overrides) row.push_back(ov.value);
+    if (!p.error.empty() || p.statistics.empty()) {
+      row.push_back("error: " + (p.error.empty() ? std::string("no statistics") : p.error));
+    } else {
+      const ContactStatistics& s = p.statistics.front();
+      row.push_back(fmt::format("{:.1f}", s.max));
+      row.push_back(fmt::format("{:.1f}", s.min));
+      row.push_back(fmt::format("{:.1f}", s.percent_variation));
+      row.push_back(s.loss_of_contact ? "LOSS" : "ok");
+    }
+    table.add(row);
+  }
+  table.print(stdout);
+}
+
+int command_sweep(const SweepOptions& o) {
+  if (!o.out_dir.empty()) check_output_dir(o.out_dir, "--out");
+  const CaseSource source = case_source(o.input);
+  std::vector<Vary> vary;
+  for (const std::string& text : o.vary) vary.push_back(parse_vary(text));
+  // Read the case once and once per varied value, so that a bad file, --set, key or value
+  // stops the sweep before anything runs.
+  load_case(source);
+  for (const Vary& v : vary) {
+    for (const std::string& value : v.values) load_case(source, {Override{v.key, value}});
+  }
+
+  std::vector<SweepPoint> points;
+  {
+    ProgressLine progress(!o.quiet, "pantosim: sweep");
+    points = sweep(source, vary, o.jobs,
+                   [&progress](int done, int total) { progress.count(done, total); });
+  }
+  // When no point ran, the case itself is wrong: report it as an error and write nothing.
+  const auto ran = std::find_if(points.begin(), points.end(),
+                                [](const SweepPoint& p) { return p.error.empty(); });
+  if (ran == points.end() && !points.empty()) {
+    return error_exit(kExitInput, fmt::format("no sweep point ran; the first failed with: {}",
+                                              points.front().error));
+  }
+  if (!o.out_dir.empty()) write_output_files(o.out_dir, sweep_output_files(source, vary, points));
+  if (o.json) {
+    fmt::print("{}", sweep_json(source, vary, points));
+  } else {
+    print_sweep(vary, points);
+  }
+  bool failed = false;
+  for (const SweepPoint& p : points) failed = failed || !p.error.empty();
+  if (failed) {
+    fmt::print(stderr, "pantosim: error: some sweep points failed (see their rows)\n");
+    return kExitInput;
+  }
+  return kExitOk;
+}
+
+// ---- check -----------------------------------------------------------------------------------
+
+int command_check(const CaseOptions& o) {
+  const Case c = load_case(case_source(o));
+  check_case(c);
+  // check_case has accepted the catenary, so building it again cannot throw.
+  warn_if_supercritical(build_catenary(c.catenary), c.run);
+  fmt::print("ok: {}\n", c.source);
+  return kExitOk;
+}
+
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"pantosim: dynamics of railway pantographs and overhead contact lines "
+               "(catenaries)",
+               "pantosim"};
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 ok; 2 bad input (case, command line, files, a failed sweep point); "
+             "3 the simulation failed; 1 any other error.");
+
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "run one case and print its contact statistics");
+  add_case_options(*run_cmd, run.input, false);
+  run_cmd->add_flag("--json", run.json, "print the summary as JSON only");
+  run_cmd->add_option("--out", run.out_dir,
+                      "write history.csv, snapshots.csv, modes.csv, modes-shapes.csv, case.toml, "
+                      "summary.json into DIR")
+      ->type_name("DIR");
+  run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line or notes");
+
+  ModesOptions modes;
+  CLI::App* modes_cmd = app.add_subcommand("modes", "natural modes of the case's catenary");
+  add_case_options(*modes_cmd, modes.input, true);
+  modes_cmd->add_flag("--json", modes.json, "print the modes as JSON only");
+  modes_cmd->add_option("--shapes", modes.shapes_file, "write sampled mode shapes (all wires)")
+      ->type_name("FILE.csv");
+  modes_cmd->add_flag("--convergence", modes.convergence,
+                      "compare the kept frequencies at M, 2M, 4M, 8M sine terms");
+
+  SweepOptions sweep_opts;
+  CLI::App* sweep_cmd =
+      app.add_subcommand("sweep", "run a grid of cases over one or more case keys");
+  add_case_options(*sweep_cmd, sweep_opts.input, false);
+  sweep_cmd
+      ->add_option("--vary", sweep_opts.vary,
+                   "KEY=START:STOP:STEP (inclusive) or KEY=V1,V2,...; several make a grid, the "
+                   "first varies slowest")
+      ->type_name("KEY=VALUES")
+      ->allow_extra_args(false)
+      ->required();
+  sweep_cmd->add_option("-j,--jobs", sweep_opts.jobs, "worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--out", sweep_opts.out_dir, "write sweep.csv and sweep.json into DIR")
+      ->type_name("DIR");
+  sweep_cmd->add_flag("--json", sweep_opts.json, "print the sweep as JSON only");
+  sweep_cmd->add_flag("--quiet,-q", sweep_opts.quiet, "no progress line");
+
+  CaseOptions check;
+  CLI::App* check_cmd = app.add_subcommand("check", "read and check a case without running it");
+  add_case_options(*check_cmd, check, true);
+
+  const std::function<int()> assess = pantosim::cli::add_assess_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    return error_exit(kExitInput, e.what());
+  }
+
+  try {
+    if (*run_cmd) return command_run(run);
+    if (*modes_cmd) return command_modes(modes);
+    if (*sweep_cmd) return command_sweep(sweep_opts);
+    if (*check_cmd) return command_check(check);
+    if (app.got_subcommand("assess")) return assess();
+    return error_exit(kExitInput, "no command given");
+  } catch (const InputError& e) {
+    return error_exit(kExitInput, e.what());
+  } catch (const SimulationError& e) {
+    return error_exit(kExitSimulation, e.what());
+  } catch (const std::exception& e) {
+    return error_exit(kExitFailure, e.what());
+  }
+}

@@ -1,0 +1,105 @@
+#pragma once
+/// \file
+/// Reports: the CSV and JSON texts of a run, of the modes and of a sweep, built in memory, and
+/// the atomic file writer that puts them on disk. Every builder returns text so that the
+/// command line (--json, --out) and the Python module share one definition of each format.
+///
+/// Numbers are written as the shortest text that reads back to the same double, so outputs are
+/// bit-for-bit reproducible. CSV fields holding commas, quotes or line breaks are quoted (RFC 4180).
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pantosim/analysis/contact_statistics.hpp"
+#include "pantosim/catenary/catenary_model.hpp"
+#include "pantosim/catenary/modes.hpp"
+#include "pantosim/io/case.hpp"
+#include "pantosim/simulation/history.hpp"
+#include "pantosim/study/run_case.hpp"
+#include "pantosim/study/sweep.hpp"
+
+namespace pantosim {
+
+/// Write `content` to `path` so that `path` holds either its old content or all of the new:
+/// the text goes to a temporary file in the same directory, is flushed and fsync'ed, then
+/// renamed over `path` (and the directory is fsync'ed). The directory must exist. Throws
+/// std::runtime_error naming the path and the system's reason on any failure; the temporary
+/// file is removed then.
+void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+/// One output file held in memory until it is written.
+struct OutputFile {
+  std::string name;                   ///< file name inside the output directory
+  std::string content;                ///< the whole text
+};
+
+/// Create `dir` (and its parents) if needed, then write each file atomically, in order.
+/// Callers put the file that marks a complete result (summary.json) last.
+void write_output_files(const std::filesystem::path& dir, const std::vector<OutputFile>& files);
+
+// ---- CSV -----------------------------------------------------------------------------------
+
+/// history.csv, long format, one row per pantograph and sample:
+/// pantograph, t_s, x_m, contact_force_n, wire_height_m, `<body>_m` for every body name (the
+/// union over pantographs, first seen first; empty where a pantograph has no such body),
+/// in_contact (0/1).
+std::string history_csv(const SimulationResult& result);
+
+/// snapshots.csv, long format, one row per snapshot, wire and sample point:
+/// t_s, wire, x_m, displacement_m, then `pantograph_<i>_x_m` (i = 0-based input order) with
+/// each pantograph's position at that snapshot time.
+std::string snapshots_csv(const SimulationResult& result);
+
+/// modes.csv: mode (1-based), frequency_hz, modal_mass_kg, damping_ratio.
+std::string modes_csv(const ModalBasis& modes);
+
+/// modes-shapes.csv: mode (1-based), wire (name), x_m, displacement (dimensionless, the
+/// normalisation of ModalBasis), sampled at 16 points per half-wave of the highest sine term
+/// (16 M + 1 points per wire, ends included).
+std::string mode_shapes_csv(const CatenaryModel& model, const ModalBasis& modes);
+
+/// sweep.csv, one row per grid point in grid order: one column per varied key (the TOML value
+/// text), then max_n, min_n, mean_n, std_n, percent_variation, loss_of_contact (0/1) of the
+/// first pantograph, and error (empty when the point ran). Statistics are empty on error.
+std::string sweep_csv(const std::vector<Vary>& vary, const std::vector<SweepPoint>& points);
+
+// ---- JSON ----------------------------------------------------------------------------------
+
+/// Summary of one run as JSON text (2-space indent, trailing newline):
+/// {"case": source,
+///  "catenary": {"name", "length_m", "num_spans", "wires": [names], "contact_wire",
+///               "wave_speed_m_s", "sine_terms", "num_modes"},
+///  "run": {"speed_kmh", "speed_m_s", "time_step_s", "duration_s", "num_steps"},
+///  "pantographs": [{"name", "offset_m", "contact": {...}}],
+///  "contact": {... of the first pantograph}}
+/// where contact = {"max_n", "min_n", "mean_n", "std_n", "percent_variation", "t_max_s",
+/// "t_min_s", "x_max_m", "x_min_m", "loss_of_contact", "loss_fraction", "loss_events":
+/// [{"start_time_s", "start_position_m", "duration_s"}], "window_start_s", "window_end_s",
+/// "num_samples", "static_uplift_n"}.
+std::string summary_json(const Case& c, const CaseResult& result);
+
+/// Modes as JSON text: {"modes": [{"index" (1-based), "frequency_hz", "modal_mass_kg",
+/// "damping_ratio"}], "sine_terms", "num_candidates", "num_physical", "spurious_threshold_hz"}.
+/// With `refinements` (the same catenary at more sine terms) adds "convergence":
+/// [{"sine_terms", "frequency_hz": [...]}] for `modes` and then each refinement.
+std::string modes_json(const ModalBasis& modes, const std::vector<ModalBasis>& refinements = {});
+
+/// Sweep as JSON text: {"case": source file or "<built-in default>", "overrides": [--set
+/// texts], "vary": [{"key", "values": [...]}], "points": [{<key>: value..., "max_n", "min_n",
+/// "mean_n", "std_n", "percent_variation", "loss_of_contact", "error"}]}; values are JSON
+/// numbers, booleans, strings or arrays as their TOML text reads; statistics are null and
+/// "error" is the message on a failed point, "error" is null otherwise.
+std::string sweep_json(const CaseSource& source, const std::vector<Vary>& vary,
+                       const std::vector<SweepPoint>& points);
+
+/// The files of `pantosim run --out DIR`, in write order: history.csv, snapshots.csv,
+/// modes.csv, modes-shapes.csv, case.toml (Case::resolved_toml), summary.json (last).
+std::vector<OutputFile> run_output_files(const Case& c, const CaseResult& result);
+
+/// The files of `pantosim sweep --out DIR`: sweep.csv, then sweep.json.
+std::vector<OutputFile> sweep_output_files(const CaseSource& source, const std::vector<Vary>& vary,
+                                           const std::vector<SweepPoint>& points);
+
+}  // namespace pantosim

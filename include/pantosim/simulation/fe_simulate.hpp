@@ -1,0 +1,131 @@
+#pragma once
+/// \file
+/// The coupled pantograph - FE catenary simulation (catenary.method = "fe"; docs/fe-model.md,
+/// "Dynamics"). The line moves about its static equilibrium: u, v, a are the dynamic
+/// deviations of every DOF from solve_fe_statics(). Time integration is HHT-alpha (alpha = 0:
+/// Newmark average acceleration) with Rayleigh damping; the iteration matrix is factorised once
+/// and again only when a dropper goes slack or taut. Each pantograph is integrated by the
+/// trapezoidal rule, coupled implicitly to the wire through its contact force (penalty contact
+/// at the moving point, Hermite shape functions) by Newton iterations on a few unknowns.
+///
+/// The outputs are those of the modal method (SimulationResult), with these meanings for FE:
+/// `wire_height` and `support_uplift` are the dynamic displacement of the contact wire from
+/// its static position; body displacements are from the pantograph's static equilibrium at
+/// the static contact-wire height where it starts. The pantograph sees the static profile of
+/// the wire (pre-sag, sag between droppers) as well as its motion.
+
+#include <array>
+#include <vector>
+
+#include "pantosim/catenary/fe_statics.hpp"
+#include "pantosim/simulation/simulate.hpp"
+
+namespace pantosim {
+
+/// What the integrator did over a run (for benchmarks and diagnostics).
+struct FeRunStatistics {
+  long steps = 0;                     ///< steps taken
+  long factorizations = 0;            ///< factorisations of the iteration matrix
+  long solves = 0;                    ///< full solves with it
+  long dropper_iterations = 0;        ///< extra passes because a dropper changed state
+  long newton_iterations = 0;         ///< contact Newton iterations over the run
+  long unconverged_steps = 0;         ///< steps that hit catenary.fe.max_iterations
+  int max_slack = 0;                  ///< most droppers slack at once
+};
+
+/// Where one pantograph touches the line during a step.
+struct FeContactPoint {
+  int wire = -1;                      ///< contact wire touched; -1 = off every contact wire
+  int element = -1;                   ///< element of that wire
+  std::array<int, 4> dofs{{-1, -1, -1, -1}};  ///< its DOFs (-1 = fixed)
+  std::array<double, 4> shape{};      ///< Hermite shape functions at the point
+  double static_offset = 0.0;         ///< m, static wire height there minus the reference
+};
+
+/// The work space of one FE run (like SimulationData): sized by prepare_fe_simulation(), then
+/// advanced by fe_step() without allocation.
+struct FeSimulationData {
+  // Constants of the run.
+  double length = 0.0;                ///< m
+  double speed = 0.0;                 ///< m/s
+  double start_position = 0.0;        ///< m
+  double time_step = 0.0;             ///< s
+  long num_steps = 0;                 ///< steps of the run
+  long output_stride = 1;             ///< steps between history samples
+  double alpha = 0.0;                 ///< HHT alpha (0 = average acceleration)
+  double beta = 0.25;                 ///< Newmark beta = (1 - alpha)^2 / 4
+  double gamma = 0.5;                 ///< Newmark gamma = 1/2 - alpha
+  double rayleigh_mass = 0.0;         ///< 1/s
+  double rayleigh_stiffness = 0.0;    ///< s
+  int max_iterations = 30;            ///< per step
+  bool lumped = true;                 ///< diagonal mass matrix
+  BandedMatrix stiffness;             ///< K0, every dropper taut
+  BandedRows stiffness_rows;          ///< K0 by full rows, for the product each step
+  BandedMatrix mass;                  ///< M, with dropper masses
+  BandedMatrix iteration_base;        ///< M + (1+alpha)(gamma dt C + beta dt^2 K0)
+  BandedMatrix iteration_work;        ///< the base with the slack droppers' change
+  BandedLdlt factor;                  ///< of the iteration matrix for `factored_slack`
+  Eigen::VectorXd offsets;            ///< m, per pantograph
+  std::vector<int> state_offset;      ///< start of each pantograph's state in `panto_state`
+  std::vector<double> reference_height;  ///< m, static wire height each pantograph starts at
+  Eigen::VectorXd static_displacement;  ///< m, the static solution (for the wire's profile)
+
+  // Droppers: dofs (-1 = fixed), stiffness in tension and while slack, static elongation and
+  // force, whether they can go slack.
+  std::vector<int> dropper_upper, dropper_lower;
+  std::vector<double> dropper_k, dropper_kc, dropper_e0, dropper_f0;
+  std::vector<unsigned char> dropper_can_slack;
+  std::vector<unsigned char> slack;          ///< state at the current time
+  std::vector<unsigned char> trial_slack;    ///< state assumed for the step being solved
+  std::vector<unsigned char> factored_slack; ///< state the factor was made for
+
+  // Output sampling.
+  std::vector<std::vector<int>> snapshot_element;  ///< [wire][point], -1 = off the wire
+  std::vector<std::vector<std::array<double, 4>>> snapshot_shape;  ///< [wire][point]
+  std::vector<int> support_dof;       ///< contact-wire w DOF at each interior boundary, -1 = none
+  std::vector<long> snapshot_steps;   ///< step of each snapshot, ascending
+  long next_snapshot = 0;             ///< snapshots recorded
+
+  // Time-varying numbers.
+  long step_index = 0;                ///< steps taken
+  Eigen::VectorXd u, v, a;            ///< m, m/s, m/s^2: deviations from statics
+  Eigen::VectorXd internal;           ///< N, C v + f_int(u) at the current time (HHT)
+  Eigen::VectorXd up, vp, rhs_base, rhs, a0, scratch, work;  ///< step buffers
+  std::vector<Eigen::VectorXd> response;  ///< per pantograph, S^{-1} n_p (local)
+  std::vector<int> response_first, response_last;  ///< its written range
+  std::vector<FeContactPoint> contact;      ///< per pantograph, at the current time
+  std::vector<FeContactPoint> next_contact; ///< per pantograph, at the end of the step
+  Eigen::VectorXd contact_force;      ///< N per pantograph, at the current time
+  Eigen::VectorXd wire_height;        ///< m per pantograph, dynamic displacement at the point
+  Eigen::VectorXd panto_state;        ///< all pantograph states, concatenated
+  Eigen::VectorXd panto_rate;         ///< their derivatives at the current time
+  // Newton work space on z = [pantograph states, contact forces].
+  Eigen::VectorXd z, z_trial, residual, residual_trial, dz;
+  Eigen::MatrixXd jacobian;
+  Eigen::MatrixXd compliance;         ///< m/N, n_p^T S^{-1} n_q
+  Eigen::VectorXd height0, velocity0; ///< m, m/s: contact-point wire motion without contact forces
+  FeRunStatistics statistics;         ///< counters
+  SimulationResult result;            ///< filled as the run goes
+
+  double time() const { return static_cast<double>(step_index) * time_step; }
+  bool done() const { return step_index >= num_steps; }
+};
+
+/// Check `run` (throws InputError naming the "run.*" key), size every buffer, factorise, and
+/// record the state at t = 0.
+FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& statics,
+                                       const std::vector<MovingPantograph>& pantographs,
+                                       const RunConfig& run);
+
+/// Advance one step. Does not allocate. Throws SimulationError if the state stops being finite.
+void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantographs,
+             FeSimulationData& data);
+
+/// prepare_fe_simulation(), then fe_step() to the end. `statistics`, if given, receives the
+/// integrator's counters.
+SimulationResult fe_simulate(const FeModel& model, const FeStatics& statics,
+                             const std::vector<MovingPantograph>& pantographs, const RunConfig& run,
+                             const ProgressCallback& progress = {},
+                             FeRunStatistics* statistics = nullptr);
+
+}  // namespace pantosim

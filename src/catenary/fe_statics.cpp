@@ -1,0 +1,270 @@
+// Form-finding and static equilibrium of the FE catenary (docs/fe-model.md, "Statics").
+
+#include "pantosim/catenary/fe_statics.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "pantosim/error.hpp"
+
+namespace pantosim {
+namespace {
+
+// Impose x_p = value on A x = f by elimination, keeping A symmetric.
+void constrain(BandedMatrix& a, Eigen::VectorXd& f, int p, double value) {
+  const int n = a.size();
+  const int b = a.bandwidth();
+  for (int i = std::max(0, p - b); i <= std::min(n - 1, p + b); ++i) {
+    if (i == p) continue;
+    const double aip = a(i, p);
+    f(i) -= aip * value;
+    a.add(i, p, -aip);
+  }
+  a.add(p, p, 1.0 - a.diagonal(p));
+  f(p) = value;
+}
+
+Eigen::VectorXd solve_or_throw(const BandedMatrix& a, Eigen::VectorXd f) {
+  BandedLdlt ldlt;
+  if (!ldlt.factor(a)) {
+    throw InputError("catenary", "", "the static stiffness matrix is not positive definite; check "
+                     "tensions, supports and that every wire is held");
+  }
+  ldlt.solve(f.data());
+  return f;
+}
+
+double value_at(const Eigen::VectorXd& x, int dof) { return dof < 0 ? 0.0 : x(dof); }
+
+// Elongation and force of a dropper: e = (h_u + w_u) - (h_l + w_l) - l0, force = k e
+// (compression stiffness while slack).
+struct DropperForce {
+  double elongation;
+  double force;
+  bool slack;
+};
+
+}  // namespace
+
+double fe_design_height(const FeModel& model, int wire, double x) {
+  const CatenaryModel& cat = model.catenary;
+  double y = cat.wires[static_cast<size_t>(wire)].height;
+  const bool is_contact = std::find(model.contact_wires.begin(), model.contact_wires.end(), wire) !=
+                          model.contact_wires.end();
+  if (!is_contact || model.fe.presag == 0.0) return y;
+  const auto& sb = cat.span_boundaries;
+  const int span = std::clamp(static_cast<int>(std::upper_bound(sb.begin(), sb.end(), x) - sb.begin()) - 1,
+                              0, cat.num_spans() - 1);
+  double a = std::numeric_limits<double>::infinity();
+  double b = -a;
+  for (const FeDropper& d : model.droppers) {
+    if (d.lower_wire != wire) continue;
+    if (d.position < sb[static_cast<size_t>(span)] - 1e-9 || d.position > sb[static_cast<size_t>(span) + 1] + 1e-9) continue;
+    a = std::min(a, d.position);
+    b = std::max(b, d.position);
+  }
+  if (!(b > a) || x < a || x > b) return y;
+  return y - model.fe.presag * 4.0 * (x - a) * (b - x) / ((b - a) * (b - a));
+}
+
+double FeStatics::height(const FeModel& model, int wire, double x) const {
+  const FeElement& e = model.elements[static_cast<size_t>(model.element_at(wire, x))];
+  const double xi = std::clamp((x - e.x0) / e.length, 0.0, 1.0);
+  const auto n = hermite_shape(xi, e.length);
+  double w = 0.0;
+  for (int k = 0; k < 4; ++k) w += n[static_cast<size_t>(k)] * value_at(displacement, e.dofs[static_cast<size_t>(k)]);
+  return model.catenary.wires[static_cast<size_t>(wire)].height + w;
+}
+
+BandedMatrix fe_stiffness_with_droppers(const FeModel& model, const FeStatics& statics) {
+  BandedMatrix k = model.wire_stiffness;
+  for (size_t i = 0; i < model.droppers.size(); ++i) {
+    const FeDropper& d = model.droppers[i];
+    const double kd = statics.droppers[i].stiffness;
+    if (d.upper_dof >= 0) k.add(d.upper_dof, d.upper_dof, kd);
+    if (d.lower_dof >= 0) k.add(d.lower_dof, d.lower_dof, kd);
+    if (d.upper_dof >= 0 && d.lower_dof >= 0) k.add(d.upper_dof, d.lower_dof, -kd);
+  }
+  return k;
+}
+
+BandedMatrix fe_mass_with_droppers(const FeModel& model, const FeStatics& statics) {
+  BandedMatrix m = model.wire_mass;
+  for (size_t i = 0; i < model.droppers.size(); ++i) {
+    const FeDropper& d = model.droppers[i];
+    const double half = 0.5 * statics.droppers[i].mass;
+    if (d.upper_dof >= 0) m.add(d.upper_dof, d.upper_dof, half);
+    if (d.lower_dof >= 0) m.add(d.lower_dof, d.lower_dof, half);
+  }
+  return m;
+}
+
+FeStatics solve_fe_statics(const FeModel& model) {
+  const CatenaryModel& cat = model.catenary;
+  const int n = model.num_dofs;
+  const int W = cat.num_wires();
+  const double g = model.fe.gravity;
+  const size_t D = model.droppers.size();
+  FeStatics st;
+  st.droppers.resize(D);
+  const auto h = [&](int wire) { return cat.wires[static_cast<size_t>(wire)].height; };
+
+  // Order the wires so that a wire comes after every wire hanging from it (Kahn).
+  std::vector<int> order;
+  {
+    std::vector<int> pending(static_cast<size_t>(W), 0);  // droppers hanging below, unprocessed
+    for (const FeDropper& d : model.droppers) ++pending[static_cast<size_t>(d.upper_wire)];
+    std::vector<unsigned char> done(static_cast<size_t>(W), 0);
+    for (int round = 0; round < W; ++round) {
+      for (int w = 0; w < W; ++w) {
+        if (done[static_cast<size_t>(w)] || pending[static_cast<size_t>(w)] > 0) continue;
+        done[static_cast<size_t>(w)] = 1;
+        order.push_back(w);
+        for (const FeDropper& d : model.droppers) {
+          if (d.lower_wire == w) --pending[static_cast<size_t>(d.upper_wire)];
+        }
+      }
+    }
+    if (static_cast<int>(order.size()) != W) {
+      throw InputError("catenary.droppers", "", "droppers hang the wires in a cycle; each wire must hang from wires above it");
+    }
+  }
+
+  // Form-finding. Dropper masses follow their lengths, so repeat a few times (the length
+  // changes by the sag of the upper wire under a few grams: two rounds converge to 1e-9 m).
+  std::vector<double> length(D);
+  std::vector<double> force(D, 0.0);
+  for (size_t i = 0; i < D; ++i) {
+    const FeDropper& d = model.droppers[i];
+    length[i] = fe_design_height(model, d.upper_wire, d.position) - fe_design_height(model, d.lower_wire, d.position);
+  }
+  Eigen::VectorXd w_design = Eigen::VectorXd::Zero(n);
+  for (int round = 0; round < 3; ++round) {
+    w_design.setZero();
+    std::fill(force.begin(), force.end(), 0.0);
+    for (int wire : order) {
+      BandedMatrix a = model.wire_stiffness;
+      Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+      for (int i = 0; i < n; ++i) {
+        if (model.dof_wire[static_cast<size_t>(i)] == wire) f(i) = model.gravity_load(i);
+      }
+      for (size_t i = 0; i < D; ++i) {
+        const FeDropper& d = model.droppers[i];
+        const double half_weight = 0.5 * d.linear_density * length[i] * g;
+        if (d.upper_wire == wire && d.upper_dof >= 0) f(d.upper_dof) -= half_weight + force[i];
+        if (d.lower_wire == wire && d.lower_dof >= 0) f(d.lower_dof) -= half_weight;
+      }
+      const Eigen::VectorXd f_loads = f;
+      for (const FeDropper& d : model.droppers) {
+        if (d.lower_wire != wire || d.lower_dof < 0) continue;
+        constrain(a, f, d.lower_dof, fe_design_height(model, wire, d.position) - h(wire));
+      }
+      const Eigen::VectorXd w = solve_or_throw(a, f);
+      // Reactions at the held points: what the droppers must carry.
+      Eigen::VectorXd kw(n);
+      model.wire_stiffness.multiply(w.data(), kw.data());
+      for (int i = 0; i < n; ++i) {
+        if (model.dof_wire[static_cast<size_t>(i)] == wire) w_design(i) = w(i);
+      }
+      for (size_t i = 0; i < D; ++i) {
+        const FeDropper& d = model.droppers[i];
+        if (d.lower_wire == wire && d.lower_dof >= 0) force[i] = kw(d.lower_dof) - f_loads(d.lower_dof);
+      }
+    }
+    for (size_t i = 0; i < D; ++i) {
+      const FeDropper& d = model.droppers[i];
+      length[i] = (h(d.upper_wire) + value_at(w_design, d.upper_dof)) - (h(d.lower_wire) + value_at(w_design, d.lower_dof));
+    }
+  }
+
+  for (size_t i = 0; i < D; ++i) {
+    const FeDropper& d = model.droppers[i];
+    FeDropperStatics& s = st.droppers[i];
+    s.position = d.position;
+    s.design_force = force[i];
+    s.length = length[i];
+    // A linear spring of given stiffness needs no geometry (the modal method's droppers); a
+    // bar with EA, mass or slack needs a positive length.
+    const bool needs_length = d.axial_stiffness > 0.0 || d.slack || d.linear_density > 0.0;
+    if (needs_length && !(length[i] > 0.0)) {
+      throw InputError(fmt::format("catenary.droppers[{}]", d.family), format_value(d.position),
+                       fmt::format("the dropper at x = {} m would have length {} m: its upper wire must "
+                                   "hang above its lower wire (check height_m and presag_m)",
+                                   format_value(d.position), format_value(length[i])));
+    }
+    if (d.axial_stiffness > 0.0) {
+      s.unstretched_length = length[i] / (1.0 + force[i] / d.axial_stiffness);
+      s.stiffness = d.axial_stiffness / s.unstretched_length;
+    } else {
+      s.stiffness = d.stiffness;
+      s.unstretched_length = length[i] - force[i] / d.stiffness;
+    }
+    s.mass = d.linear_density * length[i];
+  }
+
+  // The full static solve: both wires and the droppers as bars of the found lengths, slack
+  // droppers by an active-set iteration from all taut.
+  std::vector<unsigned char> slack(D, 0);
+  const auto dropper_force = [&](size_t i, const Eigen::VectorXd& w) {
+    const FeDropper& d = model.droppers[i];
+    const double e = (h(d.upper_wire) + value_at(w, d.upper_dof)) - (h(d.lower_wire) + value_at(w, d.lower_dof)) -
+                     st.droppers[i].unstretched_length;
+    const bool s = d.slack && e < 0.0;
+    return DropperForce{e, (s ? d.compression_stiffness : st.droppers[i].stiffness) * e, s};
+  };
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+  bool settled = false;
+  for (int it = 1; it <= 100 && !settled; ++it) {
+    st.iterations = it;
+    BandedMatrix a = model.wire_stiffness;
+    Eigen::VectorXd f = model.gravity_load;
+    for (size_t i = 0; i < D; ++i) {
+      const FeDropper& d = model.droppers[i];
+      const double k = slack[i] ? d.compression_stiffness : st.droppers[i].stiffness;
+      const double half_weight = 0.5 * st.droppers[i].mass * g;
+      // Force k (h_u - h_l - l0 + w_u - w_l): the constant part moves to the right-hand side.
+      const double pre = k * (h(d.upper_wire) - h(d.lower_wire) - st.droppers[i].unstretched_length);
+      if (d.upper_dof >= 0) {
+        a.add(d.upper_dof, d.upper_dof, k);
+        f(d.upper_dof) -= half_weight + pre;
+      }
+      if (d.lower_dof >= 0) {
+        a.add(d.lower_dof, d.lower_dof, k);
+        f(d.lower_dof) += pre - half_weight;
+      }
+      if (d.upper_dof >= 0 && d.lower_dof >= 0) a.add(d.upper_dof, d.lower_dof, -k);
+    }
+    w = solve_or_throw(a, f);
+    settled = true;
+    for (size_t i = 0; i < D; ++i) {
+      const unsigned char s = dropper_force(i, w).slack ? 1 : 0;
+      if (s != slack[i]) settled = false;
+      slack[i] = s;
+    }
+  }
+  if (!settled) {
+    throw InputError("catenary.fe", "", "the static solve found no consistent set of slack droppers in 100 iterations");
+  }
+  st.displacement = w;
+  st.num_slack = 0;
+  st.profile_error = 0.0;
+  for (size_t i = 0; i < D; ++i) {
+    const FeDropper& d = model.droppers[i];
+    const DropperForce df = dropper_force(i, w);
+    FeDropperStatics& s = st.droppers[i];
+    s.force = df.force;
+    s.elongation = df.elongation;
+    s.taut = !df.slack;
+    s.length = (h(d.upper_wire) + value_at(w, d.upper_dof)) - (h(d.lower_wire) + value_at(w, d.lower_dof));
+    if (df.slack) ++st.num_slack;
+    if (d.lower_dof >= 0) {
+      const double err = std::abs(h(d.lower_wire) + w(d.lower_dof) - fe_design_height(model, d.lower_wire, d.position));
+      st.profile_error = std::max(st.profile_error, err);
+    }
+  }
+  return st;
+}
+
+}  // namespace pantosim

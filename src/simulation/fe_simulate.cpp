@@ -1,0 +1,701 @@
+// Time integration of the pantograph - FE catenary system (docs/fe-model.md, "Dynamics").
+//
+// Wire (HHT-alpha, Hilber-Hughes-Taylor 1977; alpha = 0 is Newmark average acceleration):
+//   M a1 + (1+alpha) r(u1, v1) - alpha r(u0, v0) = (1+alpha) f1 - alpha f0,
+//   u1 = u0 + dt v0 + dt^2 ((1/2 - beta) a0 + beta a1),  v1 = v0 + dt ((1 - gamma) a0 + gamma a1),
+//   r(u, v) = C v + K0 u + sum_d c_d(u) g_d (K0: every dropper taut; c_d: the slack correction),
+// so that with the predictors up, vp the step solves S a1 = rhs with
+//   S = M + (1+alpha) (gamma dt C + beta dt^2 (K0 + sum_slack (kc - k) g g^T)).
+// Pantographs: trapezoidal rule on their first-order state; the contact forces f1 = sum_p F_p n_p
+// enter through the local responses s_p = S^{-1} n_p, so the coupled unknowns are only the
+// pantograph states and forces (Newton, finite-difference Jacobian).
+
+#include "pantosim/simulation/fe_simulate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "pantosim/error.hpp"
+
+namespace pantosim {
+namespace {
+
+constexpr double kKmh = 3.6;
+constexpr double kLocalTolerance = 1e-14;  // relative truncation of the local responses
+
+[[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& valid) {
+  throw InputError(key, value, valid);
+}
+
+double at(const Eigen::VectorXd& x, int dof) { return dof < 0 ? 0.0 : x(dof); }
+
+// y = M x for the mass matrix (diagonal when lumped).
+void mass_times(const FeSimulationData& d, const double* x, double* y) {
+  if (d.lumped) {
+    const double* m = d.mass.diagonal_entries().data();
+    for (int i = 0; i < d.mass.size(); ++i) y[i] = m[i] * x[i];
+  } else {
+    d.mass.multiply(x, y);
+  }
+}
+
+// The contact point of pantograph p at position x: the contact wire under it (the lowest one
+// where several overlap, by the predicted displacement `u`), its element and shape functions.
+void locate_contact(const FeModel& model, const Eigen::VectorXd& static_displacement,
+                    const Eigen::VectorXd& u, double x, double reference, FeContactPoint& c) {
+  c.wire = -1;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int w : model.contact_wires) {
+    const FeWireMesh& mesh = model.wires[static_cast<size_t>(w)];
+    if (x < mesh.start || x > mesh.end) continue;
+    const int k = model.element_at(w, x);
+    const FeElement& e = model.elements[static_cast<size_t>(k)];
+    const double xi = std::clamp((x - e.x0) / e.length, 0.0, 1.0);
+    const std::array<double, 4> n = hermite_shape(xi, e.length);
+    double y = 0.0;
+    double ys = model.catenary.wires[static_cast<size_t>(w)].height;
+    for (int j = 0; j < 4; ++j) {
+      y += n[static_cast<size_t>(j)] * at(u, e.dofs[static_cast<size_t>(j)]);
+      ys += n[static_cast<size_t>(j)] * at(static_displacement, e.dofs[static_cast<size_t>(j)]);
+    }
+    if (ys + y < lowest) {
+      lowest = ys + y;
+      c.wire = w;
+      c.element = k;
+      c.dofs = e.dofs;
+      c.shape = n;
+      c.static_offset = ys - reference;
+    }
+  }
+  if (c.wire < 0) {
+    // Off every contact wire: the pantograph runs against a rigid line at the height of the
+    // anchored ends (as the modal method holds the wire at zero off the line).
+    const int w = model.contact_wires.front();
+    c.static_offset = model.catenary.wires[static_cast<size_t>(w)].height - reference;
+    c.element = -1;
+    c.dofs = {-1, -1, -1, -1};
+    c.shape = {0.0, 0.0, 0.0, 0.0};
+  }
+}
+
+double contact_value(const FeContactPoint& c, const Eigen::VectorXd& x) {
+  double s = 0.0;
+  for (int j = 0; j < 4; ++j) s += c.shape[static_cast<size_t>(j)] * at(x, c.dofs[static_cast<size_t>(j)]);
+  return s;
+}
+
+// Dropper correction c_d(u) = f(e) - f(e0) - k (e - e0), e = e0 + u_upper - u_lower, for the
+// state `slack` (f = kc e while slack, k e while taut).
+double dropper_correction(const FeSimulationData& d, size_t i, const Eigen::VectorXd& u, bool slack) {
+  const double delta = at(u, d.dropper_upper[i]) - at(u, d.dropper_lower[i]);
+  const double e = d.dropper_e0[i] + delta;
+  const double f = (slack ? d.dropper_kc[i] : d.dropper_k[i]) * e;
+  return f - d.dropper_f0[i] - d.dropper_k[i] * delta;
+}
+
+// Factorise S for the droppers marked in trial_slack.
+void refactor(FeSimulationData& d) {
+  d.iteration_work = d.iteration_base;
+  const double c = (1.0 + d.alpha) * d.beta * d.time_step * d.time_step;
+  for (size_t i = 0; i < d.slack.size(); ++i) {
+    if (!d.trial_slack[i]) continue;
+    const double dk = c * (d.dropper_kc[i] - d.dropper_k[i]);
+    const int up = d.dropper_upper[i];
+    const int lo = d.dropper_lower[i];
+    if (up >= 0) d.iteration_work.add(up, up, dk);
+    if (lo >= 0) d.iteration_work.add(lo, lo, dk);
+    if (up >= 0 && lo >= 0) d.iteration_work.add(up, lo, -dk);
+  }
+  if (!d.factor.factor(d.iteration_work)) {
+    throw SimulationError("the FE iteration matrix is not positive definite (check the dropper "
+                          "and support stiffnesses)");
+  }
+  d.factored_slack = d.trial_slack;
+  ++d.statistics.factorizations;
+}
+
+// Record a history sample and any snapshot due at the current step.
+void observe(const FeModel& model, const std::vector<MovingPantograph>& pantographs, FeSimulationData& d) {
+  SimulationResult& r = d.result;
+  const double t = d.time();
+  const double leading = d.start_position + d.speed * t;
+  if (d.step_index % d.output_stride == 0) {
+    for (size_t p = 0; p < pantographs.size(); ++p) {
+      PantographHistory& h = r.pantographs[p];
+      const Pantograph& panto = *pantographs[p].dynamics;
+      const std::span<const double> state(d.panto_state.data() + d.state_offset[p],
+                                          static_cast<size_t>(panto.num_states()));
+      const double force = d.contact_force(static_cast<Eigen::Index>(p));
+      h.time.push_back(t);
+      h.position.push_back(leading - d.offsets(static_cast<Eigen::Index>(p)));
+      h.contact_force.push_back(force);
+      h.wire_height.push_back(d.wire_height(static_cast<Eigen::Index>(p)));
+      h.in_contact.push_back(force > 0.0 ? 1 : 0);
+      for (int b = 0; b < panto.num_bodies(); ++b) {
+        h.body_displacement[static_cast<size_t>(b)].push_back(panto.body_displacement(state, b));
+      }
+    }
+    for (size_t j = 0; j < d.support_dof.size(); ++j) r.support_uplift[j].push_back(at(d.u, d.support_dof[j]));
+  }
+  while (d.next_snapshot < static_cast<long>(d.snapshot_steps.size()) &&
+         d.snapshot_steps[static_cast<size_t>(d.next_snapshot)] == d.step_index) {
+    WireSnapshot& s = r.snapshots[static_cast<size_t>(d.next_snapshot)];
+    s.time = t;
+    for (size_t p = 0; p < pantographs.size(); ++p) {
+      s.pantograph_positions[p] = leading - d.offsets(static_cast<Eigen::Index>(p));
+    }
+    for (size_t w = 0; w < s.wire_displacement.size(); ++w) {
+      for (size_t k = 0; k < s.wire_displacement[w].size(); ++k) {
+        const int e = d.snapshot_element[w][k];
+        double y = 0.0;
+        if (e >= 0) {
+          const FeElement& el = model.elements[static_cast<size_t>(e)];
+          for (int j = 0; j < 4; ++j) y += d.snapshot_shape[w][k][static_cast<size_t>(j)] * at(d.u, el.dofs[static_cast<size_t>(j)]);
+        }
+        s.wire_displacement[w][k] = y;
+      }
+    }
+    ++d.next_snapshot;
+  }
+}
+
+// Residual of the coupled contact equations at z = [states of every pantograph, then forces]:
+//   R_x = x - x0 - dt/2 (rate0 + f(x, F)),  R_F = F - contact_force(x, height(F), velocity(F)),
+// with the wire at the contact points affine in the forces through the compliance.
+void contact_residual(const std::vector<MovingPantograph>& pantographs, const FeSimulationData& d,
+                      const Eigen::VectorXd& z, Eigen::VectorXd& out, Eigen::VectorXd& rate_scratch) {
+  const int P = static_cast<int>(pantographs.size());
+  const int num_states = static_cast<int>(d.panto_state.size());
+  const double dt = d.time_step;
+  const double ch = (1.0 + d.alpha) * d.beta * dt * dt;
+  const double cv = (1.0 + d.alpha) * d.gamma * dt;
+  for (int p = 0; p < P; ++p) {
+    const Pantograph& panto = *pantographs[static_cast<size_t>(p)].dynamics;
+    const int off = d.state_offset[static_cast<size_t>(p)];
+    const int ns = panto.num_states();
+    const FeContactPoint& c = d.next_contact[static_cast<size_t>(p)];
+    double coupling = 0.0;
+    for (int q = 0; q < P; ++q) coupling += d.compliance(p, q) * z(num_states + q);
+    const double height = c.static_offset + d.height0(p) + ch * coupling;
+    const double velocity = d.velocity0(p) + cv * coupling;
+    const std::span<const double> state(z.data() + off, static_cast<size_t>(ns));
+    const double force = panto.contact_force(state, height, velocity);
+    out(num_states + p) = z(num_states + p) - force;
+    panto.derivative(state, z(num_states + p), std::span<double>(rate_scratch.data() + off, static_cast<size_t>(ns)));
+    for (int k = 0; k < ns; ++k) {
+      out(off + k) = z(off + k) - d.panto_state(off + k) -
+                     0.5 * dt * (d.panto_rate(off + k) + rate_scratch(off + k));
+    }
+  }
+}
+
+// Dense solve J x = b in place (partial pivoting); J is overwritten. No allocation.
+void gauss_solve(Eigen::MatrixXd& j, Eigen::VectorXd& b) {
+  const Eigen::Index m = b.size();
+  for (Eigen::Index k = 0; k < m; ++k) {
+    Eigen::Index piv = k;
+    for (Eigen::Index i = k + 1; i < m; ++i) {
+      if (std::abs(j(i, k)) > std::abs(j(piv, k))) piv = i;
+    }
+    if (piv != k) {
+      j.row(k).swap(j.row(piv));
+      std::swap(b(k), b(piv));
+    }
+    const double pivot = j(k, k);
+    if (pivot == 0.0) continue;
+    for (Eigen::Index i = k + 1; i < m; ++i) {
+      const double f = j(i, k) / pivot;
+      if (f == 0.0) continue;
+      for (Eigen::Index c = k; c < m; ++c) j(i, c) -= f * j(k, c);
+      b(i) -= f * b(k);
+    }
+  }
+  for (Eigen::Index k = m - 1; k >= 0; --k) {
+    double s = b(k);
+    for (Eigen::Index c = k + 1; c < m; ++c) s -= j(k, c) * b(c);
+    b(k) = j(k, k) != 0.0 ? s / j(k, k) : 0.0;
+  }
+}
+
+// Newton iterations on the contact unknowns; returns the iterations used (max + 1 if not
+// converged). On exit d.z holds the solution.
+int solve_contact(const std::vector<MovingPantograph>& pantographs, FeSimulationData& d) {
+  const Eigen::Index m = d.z.size();
+  Eigen::VectorXd& rates = d.scratch;  // only the first num_states entries are used
+  for (int it = 1; it <= d.max_iterations; ++it) {
+    contact_residual(pantographs, d, d.z, d.residual, rates);
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const double h = 1e-7 * (1.0 + std::abs(d.z(k)));
+      d.z_trial = d.z;
+      d.z_trial(k) += h;
+      contact_residual(pantographs, d, d.z_trial, d.residual_trial, rates);
+      d.jacobian.col(k) = (d.residual_trial - d.residual) / h;
+    }
+    d.dz = -d.residual;
+    gauss_solve(d.jacobian, d.dz);
+    d.z += d.dz;
+    bool converged = true;
+    for (Eigen::Index k = 0; k < m; ++k) {
+      if (std::abs(d.dz(k)) > 1e-11 * (1.0 + std::abs(d.z(k)))) converged = false;
+    }
+    if (converged) return it;
+  }
+  return d.max_iterations + 1;
+}
+
+}  // namespace
+
+FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& statics,
+                                       const std::vector<MovingPantograph>& pantographs,
+                                       const RunConfig& run) {
+  if (pantographs.empty()) fail("pantographs", "[]", "give at least one pantograph ([[pantographs]])");
+  const CatenaryModel& cat = model.catenary;
+  const double L = cat.length;
+  // The run checks of the modal method, without its RK4 step limit (the FE scheme is implicit).
+  if (!(std::isfinite(run.speed) && run.speed > 0.0)) {
+    fail("run.speed_kmh", format_value(run.speed * kKmh), "must be a finite speed > 0 km/h");
+  }
+  if (!(run.start_position >= 0.0 && run.start_position < L)) {
+    fail("run.start_m", format_value(run.start_position),
+         fmt::format("must lie on the line, 0 <= start_m < {} m", format_value(L)));
+  }
+  const double end = std::isnan(run.end_position) ? L : run.end_position;
+  if (!(end > run.start_position && end <= L)) {
+    fail("run.end_m", format_value(end),
+         fmt::format("must lie after start_m ({} m) and on the line (<= {} m)",
+                     format_value(run.start_position), format_value(L)));
+  }
+  const double duration = (end - run.start_position) / run.speed;
+  if (!(std::isfinite(run.time_step) && run.time_step > 0.0 && run.time_step <= duration)) {
+    fail("run.time_step_s", format_value(run.time_step),
+         fmt::format("must be > 0 and no longer than the run ({} s)", format_value(duration)));
+  }
+  if (!(run.output_interval >= 0.0 && std::isfinite(run.output_interval))) {
+    fail("run.output_interval_s", format_value(run.output_interval), "must be >= 0 (0 = every step)");
+  }
+  FeSimulationData d;
+  d.length = L;
+  d.speed = run.speed;
+  d.start_position = run.start_position;
+  d.time_step = run.time_step;
+  d.num_steps = static_cast<long>(std::ceil(duration / run.time_step - 1e-9));
+  if (d.num_steps > 500'000'000L) {
+    fail("run.time_step_s", format_value(run.time_step), fmt::format("gives {} steps; at most 5e8 steps per run", d.num_steps));
+  }
+  if (run.output_interval > 0.0) {
+    const double ratio = run.output_interval / run.time_step;
+    d.output_stride = std::max(1L, std::lround(ratio));
+    if (std::abs(ratio - static_cast<double>(d.output_stride)) > 1e-6 * ratio) {
+      fail("run.output_interval_s", format_value(run.output_interval),
+           fmt::format("must be a whole multiple of time_step_s ({} s)", format_value(run.time_step)));
+    }
+  }
+  const double t_end = static_cast<double>(d.num_steps) * run.time_step;
+  std::vector<double> snapshot_times = run.snapshot_times;
+  for (size_t i = 0; i < snapshot_times.size(); ++i) {
+    if (!(snapshot_times[i] >= 0.0 && snapshot_times[i] <= t_end)) {
+      fail(fmt::format("run.snapshot_times_s[{}]", i), format_value(snapshot_times[i]),
+           fmt::format("must lie within the run, 0..{} s", format_value(t_end)));
+    }
+  }
+  if (!(run.snapshot_interval >= 0.0 && std::isfinite(run.snapshot_interval))) {
+    fail("run.snapshot_interval_s", format_value(run.snapshot_interval), "must be >= 0 (0 = none)");
+  }
+  if (run.snapshot_interval > 0.0) {
+    const long count = static_cast<long>(std::floor(t_end / run.snapshot_interval + 1e-9));
+    if (count > 100000) fail("run.snapshot_interval_s", format_value(run.snapshot_interval), "gives more than 100000 snapshots");
+    for (long k = 0; k <= count; ++k) snapshot_times.push_back(static_cast<double>(k) * run.snapshot_interval);
+  }
+  for (double t : snapshot_times) d.snapshot_steps.push_back(std::lround(t / run.time_step));
+  std::sort(d.snapshot_steps.begin(), d.snapshot_steps.end());
+  d.snapshot_steps.erase(std::unique(d.snapshot_steps.begin(), d.snapshot_steps.end()), d.snapshot_steps.end());
+  if (run.snapshot_points < 0 || run.snapshot_points > 1000000) {
+    fail("run.snapshot_points", std::to_string(run.snapshot_points), "must be in 0..1000000 (0 = one per metre)");
+  }
+  const int num_points = run.snapshot_points > 0 ? run.snapshot_points : static_cast<int>(std::floor(L)) + 1;
+  const StatisticsWindow& win = run.window;
+  const bool by_x = !std::isnan(win.x_min) || !std::isnan(win.x_max);
+  const bool by_t = !std::isnan(win.t_min) || !std::isnan(win.t_max);
+  if (by_x && by_t) fail("run.window", "", "give the window by position (x_min_m, x_max_m) or by time (t_min_s, t_max_s), not both");
+  if (by_x) {
+    const double lo = std::isnan(win.x_min) ? run.start_position : win.x_min;
+    const double hi = std::isnan(win.x_max) ? end : win.x_max;
+    if (!(lo >= 0.0 && lo < end)) fail("run.window.x_min_m", format_value(lo), fmt::format("must lie within the run, 0..{} m", format_value(end)));
+    if (!(hi > lo && hi <= L)) fail("run.window.x_max_m", format_value(hi), fmt::format("must lie after x_min_m ({} m) and on the line (<= {} m)", format_value(lo), format_value(L)));
+  }
+  if (by_t) {
+    const double lo = std::isnan(win.t_min) ? 0.0 : win.t_min;
+    const double hi = std::isnan(win.t_max) ? t_end : win.t_max;
+    if (!(lo >= 0.0 && lo < t_end)) fail("run.window.t_min_s", format_value(lo), fmt::format("must lie within the run, 0..{} s", format_value(t_end)));
+    if (!(hi > lo && hi <= t_end + 1e-12)) fail("run.window.t_max_s", format_value(hi), fmt::format("must lie after t_min_s and within the run (<= {} s)", format_value(t_end)));
+  }
+
+  // Integrator constants.
+  const FeSpec& fe = model.fe;
+  d.alpha = fe.integrator == "hht" ? fe.alpha : 0.0;
+  d.beta = (1.0 - d.alpha) * (1.0 - d.alpha) / 4.0;
+  d.gamma = 0.5 - d.alpha;
+  d.rayleigh_mass = fe.rayleigh_mass;
+  d.rayleigh_stiffness = fe.rayleigh_stiffness;
+  d.max_iterations = fe.max_iterations;
+  d.lumped = fe.mass_matrix == "lumped";
+  const double dt = run.time_step;
+  d.static_displacement = statics.displacement;
+  d.stiffness = fe_stiffness_with_droppers(model, statics);
+  d.stiffness_rows = BandedRows(d.stiffness);
+  d.mass = fe_mass_with_droppers(model, statics);
+  // S0 = M + (1+alpha) gamma dt (aR M + bR K0) + (1+alpha) beta dt^2 K0.
+  {
+    const double cm = (1.0 + d.alpha) * d.gamma * dt * d.rayleigh_mass;
+    const double ck = (1.0 + d.alpha) * (d.gamma * dt * d.rayleigh_stiffness + d.beta * dt * dt);
+    d.iteration_base = BandedMatrix(d.mass.size(), d.mass.bandwidth());
+    d.iteration_base.add_scaled(d.mass, 1.0 + cm);
+    d.iteration_base.add_scaled(d.stiffness, ck);
+  }
+
+  const size_t D = model.droppers.size();
+  for (size_t i = 0; i < D; ++i) {
+    const FeDropper& fd = model.droppers[i];
+    const FeDropperStatics& s = statics.droppers[i];
+    d.dropper_upper.push_back(fd.upper_dof);
+    d.dropper_lower.push_back(fd.lower_dof);
+    d.dropper_k.push_back(s.stiffness);
+    d.dropper_kc.push_back(fd.slack ? fd.compression_stiffness : s.stiffness);
+    d.dropper_e0.push_back(s.elongation);
+    d.dropper_f0.push_back(s.force);
+    d.dropper_can_slack.push_back(fd.slack ? 1 : 0);
+    d.slack.push_back(s.taut ? 0 : 1);
+  }
+  d.trial_slack = d.slack;
+  refactor(d);
+
+  // Pantographs.
+  const int P = static_cast<int>(pantographs.size());
+  const int n = model.num_dofs;
+  d.offsets.resize(P);
+  int num_states = 0;
+  for (int p = 0; p < P; ++p) {
+    d.offsets(p) = pantographs[static_cast<size_t>(p)].offset;
+    d.state_offset.push_back(num_states);
+    num_states += pantographs[static_cast<size_t>(p)].dynamics->num_states();
+  }
+  d.panto_state = Eigen::VectorXd::Zero(num_states);
+  d.panto_rate = Eigen::VectorXd::Zero(num_states);
+  d.u = d.v = d.a = d.internal = Eigen::VectorXd::Zero(n);
+  d.up = d.vp = d.rhs_base = d.rhs = d.a0 = d.work = Eigen::VectorXd::Zero(n);
+  d.scratch = Eigen::VectorXd::Zero(std::max(n, num_states));
+  d.response.assign(static_cast<size_t>(P), Eigen::VectorXd::Zero(n));
+  d.response_first.assign(static_cast<size_t>(P), 0);
+  d.response_last.assign(static_cast<size_t>(P), -1);
+  d.contact.resize(static_cast<size_t>(P));
+  d.next_contact.resize(static_cast<size_t>(P));
+  d.contact_force = Eigen::VectorXd::Zero(P);
+  d.wire_height = Eigen::VectorXd::Zero(P);
+  d.z = d.z_trial = d.residual = d.residual_trial = d.dz = Eigen::VectorXd::Zero(num_states + P);
+  d.jacobian = Eigen::MatrixXd::Zero(num_states + P, num_states + P);
+  d.compliance = Eigen::MatrixXd::Zero(P, P);
+  d.height0 = d.velocity0 = Eigen::VectorXd::Zero(P);
+  for (int p = 0; p < P; ++p) {
+    // Reference: the static contact-wire height where the pantograph starts (or the nearest end).
+    const double x0 = run.start_position - d.offsets(p);
+    int wire = model.contact_wires.front();
+    for (int w : model.contact_wires) {
+      const FeWireMesh& m = model.wires[static_cast<size_t>(w)];
+      if (x0 >= m.start && x0 <= m.end) {
+        wire = w;
+        break;
+      }
+    }
+    const FeWireMesh& m = model.wires[static_cast<size_t>(wire)];
+    d.reference_height.push_back(statics.height(model, wire, std::clamp(x0, m.start, m.end)));
+    locate_contact(model, d.static_displacement, d.u, x0, d.reference_height.back(), d.contact[static_cast<size_t>(p)]);
+    const Pantograph& panto = *pantographs[static_cast<size_t>(p)].dynamics;
+    const int off = d.state_offset[static_cast<size_t>(p)];
+    const std::span<double> state(d.panto_state.data() + off, static_cast<size_t>(panto.num_states()));
+    panto.initial_state(state);
+    const double force = panto.contact_force(state, d.contact[static_cast<size_t>(p)].static_offset, 0.0);
+    d.contact_force(p) = force;
+    panto.derivative(state, force, std::span<double>(d.panto_rate.data() + off, static_cast<size_t>(panto.num_states())));
+  }
+  // Consistent initial acceleration: M a = sum_p F_p n_p (the wire is at rest in statics).
+  {
+    bool loaded = false;
+    for (int p = 0; p < P; ++p) {
+      const FeContactPoint& c = d.contact[static_cast<size_t>(p)];
+      for (int j = 0; j < 4; ++j) {
+        if (c.dofs[static_cast<size_t>(j)] >= 0) {
+          d.a(c.dofs[static_cast<size_t>(j)]) += d.contact_force(p) * c.shape[static_cast<size_t>(j)];
+          loaded = true;
+        }
+      }
+    }
+    if (loaded) {
+      BandedLdlt mass_factor;
+      if (!mass_factor.factor(d.mass)) throw SimulationError("the FE mass matrix is not positive definite");
+      d.internal = d.a;  // f0, for r = f0 - M a0 below
+      mass_factor.solve(d.a.data());
+      Eigen::VectorXd ma(n);
+      mass_times(d, d.a.data(), ma.data());
+      d.internal -= ma;  // zero up to round-off: r(0) = 0 at statics
+    }
+  }
+
+  // Output sampling.
+  SimulationResult& r = d.result;
+  r.time_step = dt;
+  r.num_steps = d.num_steps;
+  r.duration = t_end;
+  for (const WireSpec& w : cat.wires) r.wire_names.push_back(w.name);
+  for (int k = 0; k < num_points; ++k) r.snapshot_positions.push_back(num_points > 1 ? L * k / (num_points - 1) : 0.0);
+  d.snapshot_element.assign(cat.wires.size(), std::vector<int>(static_cast<size_t>(num_points), -1));
+  d.snapshot_shape.assign(cat.wires.size(), std::vector<std::array<double, 4>>(static_cast<size_t>(num_points)));
+  for (int w = 0; w < cat.num_wires(); ++w) {
+    const FeWireMesh& m = model.wires[static_cast<size_t>(w)];
+    for (int k = 0; k < num_points; ++k) {
+      const double x = r.snapshot_positions[static_cast<size_t>(k)];
+      if (x < m.start || x > m.end) continue;
+      const int e = model.element_at(w, x);
+      const FeElement& el = model.elements[static_cast<size_t>(e)];
+      d.snapshot_element[static_cast<size_t>(w)][static_cast<size_t>(k)] = e;
+      d.snapshot_shape[static_cast<size_t>(w)][static_cast<size_t>(k)] =
+          hermite_shape(std::clamp((x - el.x0) / el.length, 0.0, 1.0), el.length);
+    }
+  }
+  const size_t num_samples = static_cast<size_t>(d.num_steps / d.output_stride + 1);
+  for (int p = 0; p < P; ++p) {
+    const MovingPantograph& mp = pantographs[static_cast<size_t>(p)];
+    PantographHistory h;
+    h.name = mp.name;
+    h.static_uplift = mp.dynamics->static_uplift();
+    for (int b = 0; b < mp.dynamics->num_bodies(); ++b) h.body_names.push_back(mp.dynamics->body_name(b));
+    h.time.reserve(num_samples);
+    h.position.reserve(num_samples);
+    h.contact_force.reserve(num_samples);
+    h.wire_height.reserve(num_samples);
+    h.in_contact.reserve(num_samples);
+    h.body_displacement.assign(static_cast<size_t>(mp.dynamics->num_bodies()), {});
+    for (auto& b : h.body_displacement) b.reserve(num_samples);
+    r.pantographs.push_back(std::move(h));
+  }
+  for (int j = 1; j < cat.num_spans(); ++j) {
+    const double x = cat.span_boundaries[static_cast<size_t>(j)];
+    r.support_positions.push_back(x);
+    int dof = -1;
+    for (int w : model.contact_wires) {
+      const int node = model.node_at(w, x);
+      if (node >= 0) {
+        dof = model.wires[static_cast<size_t>(w)].w_dof[static_cast<size_t>(node)];
+        break;
+      }
+    }
+    d.support_dof.push_back(dof);
+    r.support_uplift.emplace_back().reserve(num_samples);
+  }
+  r.snapshots.resize(d.snapshot_steps.size());
+  for (WireSnapshot& s : r.snapshots) {
+    s.pantograph_positions.resize(static_cast<size_t>(P));
+    s.wire_displacement.assign(cat.wires.size(), std::vector<double>(static_cast<size_t>(num_points)));
+  }
+  observe(model, pantographs, d);
+  return d;
+}
+
+
+void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantographs, FeSimulationData& d) {
+  const int n = model.num_dofs;
+  const int P = static_cast<int>(pantographs.size());
+  const int num_states = static_cast<int>(d.panto_state.size());
+  const double dt = d.time_step;
+  const double al = d.alpha;
+  const double be = d.beta;
+  const double ga = d.gamma;
+  const double t1 = static_cast<double>(d.step_index + 1) * dt;
+  double* u = d.u.data();
+  double* v = d.v.data();
+  double* a = d.a.data();
+  double* up = d.up.data();
+  double* vp = d.vp.data();
+  double* rhs = d.rhs.data();
+  double* base = d.rhs_base.data();
+
+  // Predictors, and the internal force at them: K0 (up + bR vp) + aR M vp.
+  const double cu = (0.5 - be) * dt * dt;
+  const double cvel = (1.0 - ga) * dt;
+  for (int i = 0; i < n; ++i) {
+    up[i] = u[i] + dt * v[i] + cu * a[i];
+    vp[i] = v[i] + cvel * a[i];
+    rhs[i] = up[i] + d.rayleigh_stiffness * vp[i];
+  }
+  d.stiffness_rows.multiply(rhs, base);
+  if (d.rayleigh_mass != 0.0) {
+    mass_times(d, vp, rhs);
+    for (int i = 0; i < n; ++i) base[i] += d.rayleigh_mass * rhs[i];
+  }
+  // rhs_base = alpha r0 - (1+alpha) r(up, vp) - alpha f0 (+ (1+alpha) f1 through the responses).
+  const double* r0 = d.internal.data();
+  for (int i = 0; i < n; ++i) base[i] = al * r0[i] - (1.0 + al) * base[i];
+  if (al != 0.0) {
+    for (int p = 0; p < P; ++p) {
+      const FeContactPoint& c = d.contact[static_cast<size_t>(p)];
+      for (int j = 0; j < 4; ++j) {
+        const int dof = c.dofs[static_cast<size_t>(j)];
+        if (dof >= 0) base[dof] -= al * d.contact_force(p) * c.shape[static_cast<size_t>(j)];
+      }
+    }
+  }
+  // Contact points at the end of the step.
+  const double leading = d.start_position + d.speed * t1;
+  for (int p = 0; p < P; ++p) {
+    locate_contact(model, d.static_displacement, d.up, leading - d.offsets(p),
+                   d.reference_height[static_cast<size_t>(p)], d.next_contact[static_cast<size_t>(p)]);
+  }
+
+  const size_t D = d.slack.size();
+  d.trial_slack = d.slack;
+  if (d.trial_slack != d.factored_slack) refactor(d);
+  bool settled = false;
+  for (int pass = 1; pass <= d.max_iterations; ++pass) {
+    // Right-hand side with the slack corrections at the predictor, and the free solve.
+    for (int i = 0; i < n; ++i) d.a0(i) = base[i];
+    for (size_t k = 0; k < D; ++k) {
+      const double c = dropper_correction(d, k, d.up, d.trial_slack[k] != 0);
+      if (c == 0.0) continue;
+      if (d.dropper_upper[k] >= 0) d.a0(d.dropper_upper[k]) -= (1.0 + al) * c;
+      if (d.dropper_lower[k] >= 0) d.a0(d.dropper_lower[k]) += (1.0 + al) * c;
+    }
+    d.factor.solve(d.a0.data());
+    ++d.statistics.solves;
+    // Local responses to unit contact loads and the compliance between contact points.
+    for (int p = 0; p < P; ++p) {
+      const FeContactPoint& c = d.next_contact[static_cast<size_t>(p)];
+      Eigen::VectorXd& s = d.response[static_cast<size_t>(p)];
+      for (int i = d.response_first[static_cast<size_t>(p)]; i <= d.response_last[static_cast<size_t>(p)]; ++i) s(i) = 0.0;
+      int idx[4];
+      double val[4];
+      int count = 0;
+      for (int j = 0; j < 4; ++j) {
+        if (c.dofs[static_cast<size_t>(j)] < 0) continue;
+        idx[count] = c.dofs[static_cast<size_t>(j)];
+        val[count] = c.shape[static_cast<size_t>(j)];
+        ++count;
+      }
+      d.factor.solve_local(idx, val, count, kLocalTolerance, s.data(), d.work.data(),
+                           d.response_first[static_cast<size_t>(p)], d.response_last[static_cast<size_t>(p)]);
+      d.height0(p) = contact_value(c, d.up) + be * dt * dt * contact_value(c, d.a0);
+      d.velocity0(p) = contact_value(c, d.vp) + ga * dt * contact_value(c, d.a0);
+    }
+    for (int p = 0; p < P; ++p) {
+      for (int q = 0; q < P; ++q) {
+        d.compliance(p, q) = contact_value(d.next_contact[static_cast<size_t>(p)], d.response[static_cast<size_t>(q)]);
+      }
+    }
+    // Contact unknowns, from an explicit predictor.
+    for (int k = 0; k < num_states; ++k) d.z(k) = d.panto_state(k) + dt * d.panto_rate(k);
+    for (int p = 0; p < P; ++p) d.z(num_states + p) = d.contact_force(p);
+    const int iterations = solve_contact(pantographs, d);
+    d.statistics.newton_iterations += std::min(iterations, d.max_iterations);
+    if (iterations > d.max_iterations) ++d.statistics.unconverged_steps;
+    // Dropper states at the end of the step.
+    bool changed = false;
+    for (size_t k = 0; k < D; ++k) {
+      if (!d.dropper_can_slack[k]) continue;
+      double delta = 0.0;
+      for (int side = 0; side < 2; ++side) {
+        const int dof = side == 0 ? d.dropper_upper[k] : d.dropper_lower[k];
+        if (dof < 0) continue;
+        double acc = d.a0(dof);
+        for (int p = 0; p < P; ++p) acc += (1.0 + al) * d.z(num_states + p) * d.response[static_cast<size_t>(p)](dof);
+        const double disp = up[dof] + be * dt * dt * acc;
+        delta += side == 0 ? disp : -disp;
+      }
+      const unsigned char s = d.dropper_e0[k] + delta < 0.0 ? 1 : 0;
+      if (s != d.trial_slack[k]) {
+        d.trial_slack[k] = s;
+        changed = true;
+      }
+    }
+    if (!changed) {
+      settled = true;
+      break;
+    }
+    ++d.statistics.dropper_iterations;
+    if (pass < d.max_iterations) refactor(d);
+  }
+  if (!settled) {
+    ++d.statistics.unconverged_steps;
+    d.trial_slack = d.factored_slack;  // the last solve was made with the factored states
+  }
+
+  // Accept: a = a0 + (1+alpha) sum_p F_p s_p, then the Newmark updates.
+  for (int i = 0; i < n; ++i) a[i] = d.a0(i);
+  for (int p = 0; p < P; ++p) {
+    const double f = (1.0 + al) * d.z(num_states + p);
+    const Eigen::VectorXd& s = d.response[static_cast<size_t>(p)];
+    for (int i = d.response_first[static_cast<size_t>(p)]; i <= d.response_last[static_cast<size_t>(p)]; ++i) a[i] += f * s(i);
+  }
+  const double bu = be * dt * dt;
+  const double gv = ga * dt;
+  for (int i = 0; i < n; ++i) {
+    u[i] = up[i] + bu * a[i];
+    v[i] = vp[i] + gv * a[i];
+  }
+  if (al != 0.0) {
+    // r1 from the equation itself: (1+alpha) r1 = (1+alpha) f1 - alpha f0 + alpha r0 - M a1.
+    double* r = d.internal.data();
+    mass_times(d, a, rhs);
+    for (int i = 0; i < n; ++i) r[i] = (al * r[i] - rhs[i]) / (1.0 + al);
+    for (int p = 0; p < P; ++p) {
+      const FeContactPoint& c0 = d.contact[static_cast<size_t>(p)];
+      const FeContactPoint& c1 = d.next_contact[static_cast<size_t>(p)];
+      for (int j = 0; j < 4; ++j) {
+        if (c1.dofs[static_cast<size_t>(j)] >= 0) r[c1.dofs[static_cast<size_t>(j)]] += d.z(num_states + p) * c1.shape[static_cast<size_t>(j)];
+        if (c0.dofs[static_cast<size_t>(j)] >= 0) {
+          r[c0.dofs[static_cast<size_t>(j)]] -= al / (1.0 + al) * d.contact_force(p) * c0.shape[static_cast<size_t>(j)];
+        }
+      }
+    }
+  }
+  d.slack = d.trial_slack;
+  int num_slack = 0;
+  for (size_t k = 0; k < D; ++k) num_slack += d.slack[k];
+  d.statistics.max_slack = std::max(d.statistics.max_slack, num_slack);
+
+  for (int k = 0; k < num_states; ++k) d.panto_state(k) = d.z(k);
+  for (int p = 0; p < P; ++p) {
+    const Pantograph& panto = *pantographs[static_cast<size_t>(p)].dynamics;
+    const int off = d.state_offset[static_cast<size_t>(p)];
+    const double force = d.z(num_states + p);
+    d.contact_force(p) = force;
+    panto.derivative(std::span<const double>(d.panto_state.data() + off, static_cast<size_t>(panto.num_states())),
+                     force, std::span<double>(d.panto_rate.data() + off, static_cast<size_t>(panto.num_states())));
+    d.contact[static_cast<size_t>(p)] = d.next_contact[static_cast<size_t>(p)];
+    d.wire_height(p) = contact_value(d.contact[static_cast<size_t>(p)], d.u);
+  }
+  ++d.step_index;
+  ++d.statistics.steps;
+  if (!std::isfinite(d.u.sum() + d.v.sum() + d.panto_state.sum())) {
+    throw SimulationError(fmt::format(
+        "the FE state became non-finite at t = {:.6g} s (step {}): an input is unphysical "
+        "(check stiffnesses, masses and run.time_step_s)", d.time(), d.step_index));
+  }
+  observe(model, pantographs, d);
+}
+
+SimulationResult fe_simulate(const FeModel& model, const FeStatics& statics,
+                             const std::vector<MovingPantograph>& pantographs, const RunConfig& run,
+                             const ProgressCallback& progress, FeRunStatistics* statistics) {
+  FeSimulationData d = prepare_fe_simulation(model, statics, pantographs, run);
+  const long report_every = std::max(1L, d.num_steps / 100);
+  while (!d.done()) {
+    fe_step(model, pantographs, d);
+    if (progress && d.step_index % report_every == 0) {
+      progress(static_cast<double>(d.step_index) / static_cast<double>(d.num_steps));
+    }
+  }
+  if (statistics != nullptr) *statistics = d.statistics;
+  return std::move(d.result);
+}
+
+}  // namespace pantosim

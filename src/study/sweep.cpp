@@ -1,0 +1,236 @@
+#include "pantosim/study/sweep.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <condition_variable>
+#include <algorithm>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "pantosim/study/run_case.hpp"
+
+namespace pantosim {
+
+namespace {
+
+/// Most values one --vary may give (a guard against a mistyped step such as 1e-9).
+constexpr long kMaxVaryValues = 100000;
+
+constexpr const char* kVaryGrammar =
+    "KEY=START:STOP:STEP (inclusive, numbers) or KEY=V1,V2,... (TOML values)";
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t");
+  return s.substr(first, last - first + 1);
+}
+
+[[noreturn]] void bad_vary(std::string_view text, const std::string& why) {
+  throw InputError("--vary", std::string(text), fmt::format("{}; expected {}", why, kVaryGrammar));
+}
+
+/// The whole of `s` as a finite double, or false.
+bool parse_number(std::string_view s, double& out) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size() && std::isfinite(out);
+}
+
+/// Split `s` at `sep` where it is not inside a TOML string, array or inline table.
+std::vector<std::string_view> split_top_level(std::string_view s, char sep) {
+  std::vector<std::string_view> parts;
+  int depth = 0;
+  char quote = 0;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
+    if (quote != 0) {
+      if (ch == '\\' && quote == '"') {
+        ++i;  // skip the escaped character
+      } else if (ch == quote) {
+        quote = 0;
+      }
+    } else if (ch == '"' || ch == '\'') {
+      quote = ch;
+    } else if (ch == '[' || ch == '{') {
+      ++depth;
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    } else if (ch == sep && depth == 0) {
+      parts.push_back(s.substr(start, i - start));
+      start = i + 1;
+    }
+  }
+  parts.push_back(s.substr(start));
+  return parts;
+}
+
+/// A range value as TOML text: 15 significant digits drop the rounding noise of start + i step
+/// (0.1 + 2 x 0.1 prints as 0.3); integers print without a point, so integer keys accept them.
+std::string range_value(double v) {
+  if (v == 0.0) v = 0.0;  // no "-0"
+  return fmt::format("{:.15g}", v);
+}
+
+/// Run one grid point; its statistics or its error.
+void run_point(const CaseSource& source, SweepPoint& point) {
+  try {
+    const Case c = load_case(source, point.overrides);
+    point.statistics = run_case(c).statistics;
+  } catch (const std::exception& e) {
+    point.statistics.clear();
+    point.error = e.what();
+    if (point.error.empty()) point.error = "unknown error";
+  }
+}
+
+}  // namespace
+
+Vary parse_vary(std::string_view text) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos) bad_vary(text, "no '='");
+  Vary vary;
+  vary.key = std::string(trim(text.substr(0, eq)));
+  if (vary.key.empty()) bad_vary(text, "empty key");
+  const std::string_view rhs = trim(text.substr(eq + 1));
+  if (rhs.empty()) bad_vary(text, "no values");
+
+  const std::vector<std::string_view> range = split_top_level(rhs, ':');
+  if (range.size() > 1) {
+    // START:STOP:STEP
+    double start = 0.0, stop = 0.0, step = 0.0;
+    if (range.size() != 3 || !parse_number(range[0], start) || !parse_number(range[1], stop) ||
+        !parse_number(range[2], step)) {
+      bad_vary(text, "a range needs three finite numbers START:STOP:STEP");
+    }
+    if (step == 0.0) bad_vary(text, "the step is zero");
+    // Number of steps, STOP included within half a step of rounding.
+    const double span = (stop - start) / step;
+    if (span < -0.5) bad_vary(text, "the range is empty (the step points away from STOP)");
+    const double last = std::floor(span + 0.5);
+    if (last + 1 > static_cast<double>(kMaxVaryValues)) {
+      bad_vary(text, fmt::format("the range has more than {} values", kMaxVaryValues));
+    }
+    const long num_values = static_cast<long>(last) + 1;
+    for (long i = 0; i < num_values; ++i) {
+      vary.values.push_back(range_value(start + static_cast<double>(i) * step));
+    }
+    return vary;
+  }
+
+  // V1,V2,...
+  for (std::string_view v : split_top_level(rhs, ',')) {
+    v = trim(v);
+    if (v.empty()) bad_vary(text, "an empty value in the list");
+    vary.values.emplace_back(v);
+  }
+  if (static_cast<long>(vary.values.size()) > kMaxVaryValues) {
+    bad_vary(text, fmt::format("the list has more than {} values", kMaxVaryValues));
+  }
+  return vary;
+}
+
+std::vector<SweepPoint> sweep(const CaseSource& source, const std::vector<Vary>& vary,
+                              int threads, const std::function<void(int, int)>& progress) {
+  if (threads < 0) {
+    throw InputError("threads", fmt::format("{}", threads), "0 (all cores) or a count >= 1");
+  }
+  // The grid, first Vary slowest (odometer order: the last key turns fastest).
+  std::size_t num_points = 1;
+  for (std::size_t k = 0; k < vary.size(); ++k) {
+    if (vary[k].values.empty()) throw InputError("--vary", vary[k].key, "at least one value");
+    for (std::size_t j = 0; j < k; ++j) {
+      if (vary[j].key == vary[k].key) {
+        throw InputError("--vary", vary[k].key, "each key at most once");
+      }
+    }
+    num_points *= vary[k].values.size();
+    if (num_points > static_cast<std::size_t>(kMaxVaryValues)) {
+      throw InputError("--vary", fmt::format("{} keys", vary.size()),
+                       fmt::format("a grid of at most {} points", kMaxVaryValues));
+    }
+  }
+  std::vector<SweepPoint> points(num_points);
+  for (std::size_t i = 0; i < num_points; ++i) {
+    std::size_t rest = i;
+    points[i].overrides.resize(vary.size());
+    for (std::size_t k = vary.size(); k-- > 0;) {
+      const std::vector<std::string>& values = vary[k].values;
+      points[i].overrides[k] = Override{vary[k].key, values[rest % values.size()]};
+      rest /= values.size();
+    }
+  }
+
+  // Worker pool: each worker takes the next unclaimed point. Each point is computed alone from
+  // its own inputs, so neither the thread count nor the order of completion changes a result.
+  int num_workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  num_workers = std::max(1, std::min(num_workers, static_cast<int>(num_points)));
+  const int total = static_cast<int>(num_points);
+
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::size_t next = 0;
+  int done = 0;
+  bool stop = false;  // set when the progress callback throws: the workers finish early
+  auto worker = [&] {
+    for (;;) {
+      std::size_t i = 0;
+      {
+        std::lock_guard lock(mutex);
+        if (stop || next == num_points) return;
+        i = next++;
+      }
+      run_point(source, points[i]);
+      {
+        std::lock_guard lock(mutex);
+        ++done;
+      }
+      changed.notify_one();
+    }
+  };
+
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(num_workers));
+  try {
+    for (int t = 0; t < num_workers; ++t) pool.emplace_back(worker);
+  } catch (const std::system_error&) {
+    // Fewer threads than asked: the ones running take every point; with none, give up.
+    if (pool.empty()) throw;
+  }
+
+  // The calling thread reports progress while the workers run.
+  std::exception_ptr failure;
+  {
+    std::unique_lock lock(mutex);
+    int reported = 0;
+    while (reported < total) {
+      changed.wait(lock, [&] { return done > reported; });
+      reported = done;
+      if (progress && !failure) {
+        lock.unlock();
+        try {
+          progress(reported, total);
+        } catch (...) {
+          failure = std::current_exception();
+        }
+        lock.lock();
+        if (failure) {
+          stop = true;
+          break;
+        }
+      }
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return points;
+}
+
+}  // namespace pantosim

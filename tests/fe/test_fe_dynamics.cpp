@@ -1,0 +1,244 @@
+// FE catenary dynamics: a tensioned beam's frequencies, the wave speed of a travelling pulse,
+// energy conservation of undamped average acceleration, slack droppers carrying no
+// compression, and convergence in element size and time step.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "pantosim/catenary/fe_modes.hpp"
+#include "pantosim/simulation/fe_simulate.hpp"
+#include "support/thesis_specs.hpp"
+
+namespace pantosim {
+namespace {
+
+CatenarySpec one_wire(double length, double tension, double density, double bending, double h) {
+  CatenarySpec c;
+  c.method = "fe";
+  c.spans.lengths = {length};
+  c.wires = {{"wire", tension, density, bending}};
+  c.fe.element_length = h;
+  c.fe.gravity = 0.0;
+  c.fe.integrator = "newmark";
+  return c;
+}
+
+// Pinned-pinned beam under tension: omega_m^2 = (EI k^4 + T k^2) / rho, k = m pi / L.
+TEST(FeDynamics, TensionedBeamFrequencies) {
+  const double L = 20.0, T = 2000.0, rho = 1.3, EI = 150.0;
+  for (const char* mass : {"lumped", "consistent"}) {
+    CatenarySpec c = one_wire(L, T, rho, EI, 0.2);
+    c.fe.mass_matrix = mass;
+    const FeModel model = build_fe_model(c);
+    const FeModes modes = compute_fe_modes(model, solve_fe_statics(model), 10);
+    for (int m = 1; m <= 10; ++m) {
+      const double k = m * std::numbers::pi / L;
+      const double exact = std::sqrt((EI * k * k * k * k + T * k * k) / rho);
+      // Consistent mass: error O((kh)^4); HRZ lumped mass: O((kh)^2), 0.13 % at 10 elements
+      // per half-wave.
+      const double tolerance = std::string(mass) == "lumped" ? 2e-3 : 1e-5;
+      EXPECT_NEAR(modes.omega(m - 1) / exact, 1.0, tolerance) << mass << " mode " << m;
+    }
+  }
+}
+
+/// Prepared run on `model` with a pantograph that stays off the line (no contact load), so
+/// that the wire moves freely from an initial shape set by the test.
+FeSimulationData free_run(const FeModel& model, const FeStatics& st,
+                          const std::vector<MovingPantograph>& pantographs, double dt, double end) {
+  RunConfig run;
+  run.speed = 1.0;
+  run.start_position = 0.0;
+  run.end_position = end;
+  run.time_step = dt;
+  run.output_interval = 100 * dt;
+  return prepare_fe_simulation(model, st, pantographs, run);
+}
+
+std::vector<MovingPantograph> off_line_pantograph() {
+  PantographSpec p = test::one_mass(10.0, 1000.0, 10.0, 5e4, 50.0);
+  p.offset = 1e4;  // 10 km behind the leading position: never on the line
+  return make_pantographs({p});
+}
+
+// Gaussian pulse of amplitude A at x0 (w and its slope on the rotations), at rest; a = -M^-1 K u.
+void set_pulse(const FeModel& model, FeSimulationData& d, double x0, double width, double amp) {
+  for (int i = 0; i < model.num_dofs; ++i) {
+    const double x = model.dof_position[static_cast<size_t>(i)];
+    const double g = amp * std::exp(-std::pow((x - x0) / width, 2));
+    d.u(i) = model.dof_is_rotation[static_cast<size_t>(i)] ? -2.0 * (x - x0) / (width * width) * g : g;
+  }
+  Eigen::VectorXd ku(model.num_dofs);
+  d.stiffness.multiply(d.u.data(), ku.data());
+  for (int i = 0; i < model.num_dofs; ++i) d.a(i) = -ku(i) / d.mass.diagonal(i);
+}
+
+TEST(FeDynamics, PulseTravelsAtTheWaveSpeed) {
+  const double T = 10000.0, rho = 1.0;  // c = 100 m/s
+  const FeModel model = build_fe_model(one_wire(300.0, T, rho, 0.0, 0.25));
+  const FeStatics st = solve_fe_statics(model);
+  const auto pantographs = off_line_pantograph();
+  FeSimulationData d = free_run(model, st, pantographs, 2.5e-4, 299.0);
+  set_pulse(model, d, 100.0, 3.0, 0.01);
+  const long steps = 4000;  // 1.0 s
+  for (long k = 0; k < steps; ++k) fe_step(model, pantographs, d);
+  // The right-going half of the pulse: its peak.
+  double best = 0.0, where = 0.0;
+  for (int i = 0; i < model.num_dofs; ++i) {
+    const double x = model.dof_position[static_cast<size_t>(i)];
+    if (model.dof_is_rotation[static_cast<size_t>(i)] || x < 150.0) continue;
+    if (d.u(i) > best) {
+      best = d.u(i);
+      where = x;
+    }
+  }
+  const double speed = (where - 100.0) / (steps * 2.5e-4);
+  EXPECT_NEAR(speed / std::sqrt(T / rho), 1.0, 3e-3) << "peak at " << where << " m";
+  EXPECT_NEAR(best, 0.005, 2e-4);  // half the amplitude goes each way
+}
+
+TEST(FeDynamics, UndampedAverageAccelerationConservesEnergy) {
+  // Two wires with linear droppers and supports (the thesis baseline, shortened), no damping.
+  CatenarySpec c = test::thesis_baseline();
+  c.method = "fe";
+  c.spans.count = 2;
+  c.fe.gravity = 0.0;
+  c.fe.integrator = "newmark";
+  c.fe.element_length = 0.5;
+  const FeModel model = build_fe_model(c);
+  const FeStatics st = solve_fe_statics(model);
+  const auto pantographs = off_line_pantograph();
+  FeSimulationData d = free_run(model, st, pantographs, 1e-3, 150.0);
+  set_pulse(model, d, 50.0, 2.0, 0.02);
+  const auto energy = [&] {
+    Eigen::VectorXd ku(model.num_dofs), mv(model.num_dofs);
+    d.stiffness.multiply(d.u.data(), ku.data());
+    d.mass.multiply(d.v.data(), mv.data());
+    return 0.5 * d.u.dot(ku) + 0.5 * d.v.dot(mv);
+  };
+  const double e0 = energy();
+  ASSERT_GT(e0, 0.0);
+  double worst = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    fe_step(model, pantographs, d);
+    worst = std::max(worst, std::abs(energy() / e0 - 1.0));
+  }
+  EXPECT_LT(worst, 1e-9);
+  // HHT with alpha < 0 dissipates.
+  c.fe.integrator = "hht";
+  c.fe.alpha = -0.1;
+  const FeModel hht = build_fe_model(c);
+  FeSimulationData h = free_run(hht, st, pantographs, 1e-3, 150.0);
+  set_pulse(hht, h, 50.0, 2.0, 0.02);
+  for (int k = 0; k < 1500; ++k) fe_step(hht, pantographs, h);
+  Eigen::VectorXd ku(hht.num_dofs), mv(hht.num_dofs);
+  h.stiffness.multiply(h.u.data(), ku.data());
+  h.mass.multiply(h.v.data(), mv.data());
+  EXPECT_LT(0.5 * h.u.dot(ku) + 0.5 * h.v.dot(mv), 0.999 * e0);
+}
+
+// One 55 m span with slack droppers and a pantograph pushing hard: droppers near it go slack,
+// and a slack dropper carries no force (compression stiffness 0), at every step.
+TEST(FeDynamics, SlackDropperCarriesNoCompression) {
+  CatenarySpec c;
+  c.method = "fe";
+  c.contact_wire = "contact";
+  c.spans.lengths = {55.0};
+  WireSpec m{"messenger", 16000.0, 1.08, 131.7};
+  m.height = 1.2;
+  c.wires = {m, {"contact", 22000.0, 1.35, 195.0}};
+  DropperSpec dr;
+  dr.upper_wire = "messenger";
+  dr.lower_wire = "contact";
+  dr.axial_stiffness = 200e3;
+  dr.slack = true;
+  dr.linear_density = 0.117;
+  dr.placement.span_offsets = {4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5};
+  c.droppers = {dr};
+  c.fe.element_length = 0.5;
+  c.fe.rayleigh_mass = 0.0125;
+  c.fe.rayleigh_stiffness = 1e-4;
+  const FeModel model = build_fe_model(c);
+  const FeStatics st = solve_fe_statics(model);
+  ASSERT_EQ(st.num_slack, 0);
+  const auto pantographs = make_pantographs({test::one_mass(8.0, 2000.0, 100.0, 5e4, 250.0)});
+  RunConfig run;
+  run.speed = 100 / 3.6;
+  run.time_step = 5e-4;
+  FeSimulationData d = prepare_fe_simulation(model, st, pantographs, run);
+  long slack_steps = 0;
+  while (!d.done()) {
+    fe_step(model, pantographs, d);
+    for (size_t k = 0; k < d.slack.size(); ++k) {
+      const double e = d.dropper_e0[k] + (d.dropper_upper[k] >= 0 ? d.u(d.dropper_upper[k]) : 0.0) -
+                       (d.dropper_lower[k] >= 0 ? d.u(d.dropper_lower[k]) : 0.0);
+      const double force = (d.slack[k] ? d.dropper_kc[k] : d.dropper_k[k]) * e;
+      EXPECT_GE(force, -1e-6) << "dropper " << k << " at step " << d.step_index;
+      if (d.slack[k]) {
+        ++slack_steps;
+        EXPECT_LE(e, 1e-12);
+      }
+    }
+  }
+  EXPECT_GT(slack_steps, 100);
+  EXPECT_GT(d.statistics.max_slack, 0);
+  EXPECT_EQ(d.statistics.unconverged_steps, 0);
+}
+
+/// Contact force of a one-mass pantograph on a trolley wire over two spans.
+std::vector<double> trolley_force(double h, double dt) {
+  CatenarySpec c = one_wire(80.0, 15000.0, 1.2, 100.0, h);
+  c.spans.lengths = {40.0, 40.0};
+  SupportSpec s;
+  s.wire = "wire";
+  s.stiffness = 2e5;
+  c.supports = {s};
+  c.fe.rayleigh_mass = 0.05;
+  const FeModel model = build_fe_model(c);
+  const FeStatics st = solve_fe_statics(model);
+  RunConfig run;
+  run.speed = 120 / 3.6;
+  run.time_step = dt;
+  run.output_interval = 4e-3;
+  run.end_position = 76.0;
+  const auto pantographs = make_pantographs({test::one_mass(10.0, 500.0, 40.0, 2e4, 120.0)});
+  return fe_simulate(model, st, pantographs, run).pantographs[0].contact_force;
+}
+
+double rms_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  const size_t n = std::min(a.size(), b.size());
+  for (size_t k = 0; k < n; ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
+  return std::sqrt(s / static_cast<double>(n));
+}
+
+TEST(FeDynamics, ConvergesInElementSizeAndStep) {
+  // Element size at a fine step.
+  const auto ref_h = trolley_force(0.125, 2.5e-4);
+  const double e1 = rms_difference(trolley_force(1.0, 2.5e-4), ref_h);
+  const double e2 = rms_difference(trolley_force(0.5, 2.5e-4), ref_h);
+  const double e3 = rms_difference(trolley_force(0.25, 2.5e-4), ref_h);
+  EXPECT_GT(e1, 1.5 * e2);
+  EXPECT_GT(e2, 1.5 * e3);
+  // Step at 0.25 m elements. Average acceleration is second order for smooth problems; the
+  // moving contact load crosses element joints and the support (kinks in the load path), which
+  // leaves an observed ratio of about 2 - 2.5 per halving against the finest step (measured
+  // 4.0, 2.0, 0.78 N; docs/fe-model.md).
+  const auto ref_t = trolley_force(0.25, 2.5e-4);
+  const double s1 = rms_difference(trolley_force(0.25, 2e-3), ref_t);
+  const double s2 = rms_difference(trolley_force(0.25, 1e-3), ref_t);
+  const double s3 = rms_difference(trolley_force(0.25, 5e-4), ref_t);
+  EXPECT_GT(s1, 1.7 * s2);
+  EXPECT_GT(s2, 1.7 * s3);
+  RecordProperty("element_errors_N", fmt::format("{:.3g} {:.3g} {:.3g}", e1, e2, e3));
+  RecordProperty("step_errors_N", fmt::format("{:.3g} {:.3g} {:.3g}", s1, s2, s3));
+  std::printf("element-size errors %.3g %.3g %.3g N; step errors %.3g %.3g %.3g N\n", e1, e2, e3, s1, s2, s3);
+}
+
+}  // namespace
+}  // namespace pantosim
