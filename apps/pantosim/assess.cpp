@@ -28,20 +28,15 @@
 #include "pantosim/error.hpp"
 #include "pantosim/io/case.hpp"
 #include "pantosim/study/run_case.hpp"
+#include "cli_common.hpp"
 
 namespace pantosim::cli {
-
-/// Add the `assess` subcommand to `app`; the returned function runs it (call it only when the
-/// subcommand was given, inside main's error handling: it throws InputError, SimulationError).
-std::function<int()> add_assess_command(CLI::App& app);
-
 namespace {
 
 using json = nlohmann::ordered_json;
 
 struct AssessCommandOptions {
-  std::string file;                   ///< case file
-  std::vector<std::string> sets;      ///< --set texts, in order
+  CaseOptions input;                  ///< CASE and --set
   bool json = false;
   int edge_spans = 1;                 ///< spans skipped at each end when the case has no window
   double cutoff_hz = LowPassOptions{}.cutoff_hz;
@@ -61,12 +56,11 @@ template <class F> auto located(const Case& c, F&& body) {
       {"assess.mean_force_tolerance", "--force-tolerance"},
   };
   try {
-    return body();
-  } catch (InputError& e) {
+    return with_location(c, body);
+  } catch (const InputError& e) {
     if (const auto it = kOptionOf.find(e.key()); it != kOptionOf.end()) {
       throw InputError(it->second, e.value(), e.valid());
     }
-    locate(e, c);
     throw;
   }
 }
@@ -123,10 +117,6 @@ void print_columns(const std::vector<std::vector<std::string>>& rows, int indent
     while (!line.empty() && line.back() == ' ') line.pop_back();
     fmt::print("{}\n", line);
   }
-}
-
-void print_field(int indent, std::string_view label, const std::string& value) {
-  fmt::print("{:{}}{:<{}}{}\n", "", indent, label, 19 - indent, value);
 }
 
 std::string at(const ForceExtremum& e) {
@@ -297,10 +287,7 @@ json window_json(const StatisticsWindow& w, bool from_case, int edge_spans) {
 }
 
 int run_assess(const AssessCommandOptions& o) {
-  CaseSource source;
-  source.file = o.file;
-  for (const std::string& s : o.sets) source.overrides.push_back(parse_override(s));
-  const Case c = load_case(source);
+  const Case c = load_case(case_source(o.input));
 
   StandardOptions options;
   options.filter.cutoff_hz = o.cutoff_hz;
@@ -393,10 +380,7 @@ std::function<int()> add_assess_command(CLI::App& app) {
   auto o = std::make_shared<AssessCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "assess", "run a case and judge it by the standard statistics and EN 50367-style criteria");
-  cmd->add_option("CASE", o->file, "case file (TOML)")->check(CLI::ExistingFile)->required();
-  cmd->add_option("--set", o->sets, "override a case key, e.g. run.speed_kmh=225 (repeatable)")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
+  add_case_options(*cmd, o->input, true);
   cmd->add_flag("--json", o->json, "print the statistics and verdicts as JSON only");
   cmd->add_option("--edge-spans", o->edge_spans,
                   "spans skipped at each end when the case has no run.window")

@@ -33,15 +33,12 @@
 #include "pantosim/io/writers.hpp"
 #include "pantosim/study/run_case.hpp"
 #include "pantosim/study/sweep.hpp"
-
-// pantosim assess lives in assess.cpp: it adds its subcommand and returns how to run it.
-namespace pantosim::cli {
-std::function<int()> add_assess_command(CLI::App& app);
-}
+#include "cli_common.hpp"
 
 namespace {
 
 using namespace pantosim;
+using namespace pantosim::cli;
 namespace fs = std::filesystem;
 
 constexpr int kExitOk = 0;
@@ -50,12 +47,6 @@ constexpr int kExitInput = 2;
 constexpr int kExitSimulation = 3;
 
 // ---- options ---------------------------------------------------------------------------------
-
-/// What every command that reads a case takes.
-struct CaseOptions {
-  std::string file;                   ///< case file; empty = the built-in default
-  std::vector<std::string> sets;      ///< --set texts, in order
-};
 
 struct RunOptions {
   CaseOptions input;
@@ -80,36 +71,7 @@ struct SweepOptions {
   bool quiet = false;
 };
 
-void add_case_options(CLI::App& cmd, CaseOptions& o, bool case_required) {
-  auto* file = cmd.add_option("CASE", o.file,
-                              case_required ? "case file (TOML)"
-                                            : "case file (TOML); default: the built-in thesis "
-                                              "baseline case");
-  file->check(CLI::ExistingFile);
-  if (case_required) file->required();
-  cmd.add_option("--set", o.sets, "override a case key, e.g. run.speed_kmh=225 (repeatable)")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
-}
-
-CaseSource case_source(const CaseOptions& o) {
-  CaseSource source;
-  source.file = o.file;
-  for (const std::string& s : o.sets) source.overrides.push_back(parse_override(s));
-  return source;
-}
-
 // ---- small helpers ---------------------------------------------------------------------------
-
-/// Run `body`; an InputError leaving it gets the file and line of its key in `c`.
-template <class F> auto located(const Case& c, F&& body) {
-  try {
-    return body();
-  } catch (InputError& e) {
-    locate(e, c);
-    throw;
-  }
-}
 
 /// An output directory must be a directory or not exist yet (checked before any work).
 void check_output_dir(const std::string& dir, const char* option) {
@@ -132,8 +94,6 @@ void check_output_file(const std::string& file, const char* option) {
     throw InputError(option, file, "a file in an existing directory");
   }
 }
-
-void warn(const std::string& message) { fmt::print(stderr, "pantosim: warning: {}\n", message); }
 
 /// Warn when the run is at or above the contact wire's wave speed, the bound of every critical
 /// speed estimate the thesis cites (Chapter 1); the run itself goes ahead.
@@ -222,11 +182,6 @@ class Table {
   std::vector<std::vector<std::string>> rows_;
   bool free_text_last_;
 };
-
-/// One "label  value" line of a summary, labels in a column of their own.
-void print_field(int indent, std::string_view label, const std::string& value) {
-  fmt::print("{:{}}{:<{}}{}\n", "", indent, label, 19 - indent, value);
-}
 
 /// Print the one error line and give the exit code.
 int error_exit(int code, const std::string& message) {
@@ -349,7 +304,7 @@ int command_modes(const ModesOptions& o) {
     locate(e, c);
     throw e;
   }
-  const auto [model, modes] = located(c, [&c] {
+  const auto [model, modes] = with_location(c, [&c] {
     CatenaryModel built = build_catenary(c.catenary);
     ModalBasis basis = compute_modes(built);
     return std::pair{std::move(built), std::move(basis)};
@@ -523,7 +478,7 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "read and check a case without running it");
   add_case_options(*check_cmd, check, true);
 
-  const std::function<int()> assess = pantosim::cli::add_assess_command(app);
+  const std::function<int()> assess = add_assess_command(app);
 
   try {
     app.parse(argc, argv);

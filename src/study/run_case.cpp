@@ -8,16 +8,6 @@ namespace pantosim {
 
 namespace {
 
-/// Run `body`; an InputError leaving it gets the file and line of its key in `c`.
-template <class F> auto located(const Case& c, F&& body) {
-  try {
-    return std::forward<F>(body)();
-  } catch (InputError& e) {
-    locate(e, c);
-    throw;
-  }
-}
-
 /// catenary.method = "fe": finite elements (docs/fe-model.md), no modes kept.
 bool is_fe(const Case& c) { return c.catenary.method == "fe"; }
 
@@ -45,7 +35,7 @@ ModalBasis empty_basis(const CatenaryModel& model) {
 }  // namespace
 
 void check_case(const Case& c) {
-  located(c, [&c] {
+  with_location(c, [&c] {
     if (is_fe(c)) {
       const FeLine line = build_fe_line(c.catenary);
       // The run checks fe_simulate() makes before stepping, without a step.
@@ -61,7 +51,7 @@ void check_case(const Case& c) {
 }
 
 CaseResult run_case(const Case& c, const ProgressCallback& progress) {
-  return located(c, [&c, &progress] {
+  return with_location(c, [&c, &progress] {
     CaseResult r;
     if (is_fe(c)) {
       const FeLine line = build_fe_line(c.catenary);

@@ -111,10 +111,11 @@ Vary parse_vary(std::string_view text) {
       bad_vary(text, "a range needs three finite numbers START:STOP:STEP");
     }
     if (step == 0.0) bad_vary(text, "the step is zero");
-    // Number of steps, STOP included within half a step of rounding.
+    // Number of steps: values never pass STOP, which is included when the range reaches it
+    // to within rounding (1e-9 of a step).
     const double span = (stop - start) / step;
-    if (span < -0.5) bad_vary(text, "the range is empty (the step points away from STOP)");
-    const double last = std::floor(span + 0.5);
+    if (span < -1e-9) bad_vary(text, "the range is empty (the step points away from STOP)");
+    const double last = std::floor(span + 1e-9);
     if (last + 1 > static_cast<double>(kMaxVaryValues)) {
       bad_vary(text, fmt::format("the range has more than {} values", kMaxVaryValues));
     }

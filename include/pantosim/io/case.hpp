@@ -70,6 +70,16 @@ Override parse_override(std::string_view text);
 /// the location is c.source, line 0. An error that already names a file is left as it is.
 void locate(InputError& e, const Case& c);
 
+/// Run `body()`; an InputError leaving it gets the file and line of its key in `c` (locate()).
+template <class F> auto with_location(const Case& c, F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (InputError& e) {
+    locate(e, c);
+    throw;
+  }
+}
+
 /// One case file built into the library, so that default_case() works without any files.
 struct BuiltinCaseFile {
   std::string_view name;              ///< file name, as in cases/thesis/ (e.g. "proto1-200.toml")

@@ -18,7 +18,7 @@ struct Vary {
   std::vector<std::string> values;    ///< e.g. {"150", "175", "200"}
 };
 
-/// Parse "KEY=START:STOP:STEP" (inclusive of STOP within half a step) or "KEY=V1,V2,...".
+/// Parse "KEY=START:STOP:STEP" (STOP included when the steps reach it; never passed) or "KEY=V1,V2,...".
 /// Throws InputError naming the --vary text when it is malformed or the range is empty.
 Vary parse_vary(std::string_view text);
 

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// Pieces every pantosim subcommand shares: the case options, summary lines and warnings.
+/// Formatting only; no physics.
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "pantosim/io/case.hpp"
+
+namespace pantosim::cli {
+
+/// What every command that reads a case takes.
+struct CaseOptions {
+  std::string file;                   ///< case file; empty = the built-in default
+  std::vector<std::string> sets;      ///< --set texts, in order
+};
+
+/// Add CASE and --set to a subcommand; CASE is optional (the built-in default) unless required.
+inline void add_case_options(CLI::App& cmd, CaseOptions& o, bool case_required) {
+  auto* file = cmd.add_option("CASE", o.file,
+                              case_required ? "case file (TOML)"
+                                            : "case file (TOML); default: the built-in thesis "
+                                              "baseline case");
+  file->check(CLI::ExistingFile);
+  if (case_required) file->required();
+  cmd.add_option("--set", o.sets, "override a case key, e.g. run.speed_kmh=225 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
+/// The case file and its parsed overrides (throws InputError for a malformed --set).
+inline CaseSource case_source(const CaseOptions& o) {
+  CaseSource source;
+  source.file = o.file;
+  for (const std::string& s : o.sets) source.overrides.push_back(parse_override(s));
+  return source;
+}
+
+/// One "label  value" line of a summary, labels in a column of their own.
+inline void print_field(int indent, std::string_view label, const std::string& value) {
+  fmt::print("{:{}}{:<{}}{}\n", "", indent, label, 19 - indent, value);
+}
+
+/// A warning line on stderr.
+inline void warn(const std::string& message) {
+  fmt::print(stderr, "pantosim: warning: {}\n", message);
+}
+
+/// pantosim assess (assess.cpp): adds its subcommand to `app` and returns how to run it.
+std::function<int()> add_assess_command(CLI::App& app);
+
+}  // namespace pantosim::cli

@@ -1,0 +1,60 @@
+// parse_vary() grammar and the sweep's independence from the thread count.
+
+#include <gtest/gtest.h>
+
+#include "pantosim/error.hpp"
+#include "pantosim/study/sweep.hpp"
+
+namespace pantosim {
+namespace {
+
+TEST(ParseVary, RangesIncludeStopWhenReachedAndNeverPassIt) {
+  EXPECT_EQ(parse_vary("run.speed_kmh=150:250:25").values,
+            (std::vector<std::string>{"150", "175", "200", "225", "250"}));
+  EXPECT_EQ(parse_vary("run.speed_kmh=150:280:50").values,
+            (std::vector<std::string>{"150", "200", "250"}));
+  EXPECT_EQ(parse_vary("a=0.01:0.03:0.01").values, (std::vector<std::string>{"0.01", "0.02", "0.03"}));
+  EXPECT_EQ(parse_vary("a=3:1:-1").values, (std::vector<std::string>{"3", "2", "1"}));
+  EXPECT_EQ(parse_vary("run.speed_kmh=150:280:50").key, "run.speed_kmh");
+}
+
+TEST(ParseVary, ListsKeepBracketsAndQuotesWhole) {
+  const Vary v = parse_vary("run.snapshot_times_s=[0.1, 0.2],[0.3]");
+  EXPECT_EQ(v.values, (std::vector<std::string>{"[0.1, 0.2]", "[0.3]"}));
+  EXPECT_EQ(parse_vary("catenary.name=\"a,b\",c").values.size(), 2u);
+}
+
+TEST(ParseVary, MalformedTextNamesTheOption) {
+  for (const char* bad : {"run.speed_kmh", "=1,2", "a=1:2", "a=1:2:0", "a=2:1:1", "a=x:2:1", "a="}) {
+    try {
+      parse_vary(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "--vary") << bad;
+    }
+  }
+}
+
+TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
+  const CaseSource source{PANTOSIM_SOURCE_DIR "/cases/thesis/proto2-200.toml", {}};
+  const std::vector<Vary> vary = {parse_vary("run.speed_kmh=150,250,200"),
+                                  parse_vary("pantographs[0].stages[1].stiffness_n_m=0,7000")};
+  const auto one = sweep(source, vary, 1);
+  const auto two = sweep(source, vary, 2);
+  ASSERT_EQ(one.size(), 6u);
+  ASSERT_EQ(two.size(), 6u);
+  for (size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].overrides[0].value, two[i].overrides[0].value);
+    ASSERT_TRUE(one[i].error.empty()) << one[i].error;
+    EXPECT_EQ(one[i].statistics[0].max, two[i].statistics[0].max);
+    EXPECT_EQ(one[i].statistics[0].min, two[i].statistics[0].min);
+    EXPECT_EQ(one[i].statistics[0].std, two[i].statistics[0].std);
+  }
+  // Grid order: the first Vary slowest.
+  EXPECT_EQ(one[1].overrides[0].value, "150");
+  EXPECT_EQ(one[1].overrides[1].value, "7000");
+  EXPECT_EQ(one[2].overrides[0].value, "250");
+}
+
+}  // namespace
+}  // namespace pantosim
