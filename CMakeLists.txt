@@ -13,6 +13,7 @@ option(PANTOSIM_BUILD_TESTS "Build the test suite" ON)
 option(PANTOSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(PANTOSIM_BUILD_APPS "Build the pantosim command line" ON)
 option(PANTOSIM_BUILD_PYTHON "Build the Python module (needs pybind11 and NumPy)" ON)
+option(PANTOSIM_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -45,6 +46,9 @@ endif()
 if(PANTOSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(PANTOSIM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install and export -------------------------------------------------------------------

@@ -55,4 +55,7 @@ inline void warn(const std::string& message) {
 /// pantosim assess (assess.cpp): adds its subcommand to `app` and returns how to run it.
 std::function<int()> add_assess_command(CLI::App& app);
 
+/// pantosim study (study.cpp): adds its subcommand to `app` and returns how to run it.
+std::function<int()> add_study_command(CLI::App& app);
+
 }  // namespace pantosim::cli

@@ -5,7 +5,7 @@
 ///   pantosim run    [CASE] [--set K=V]... [--json] [--out DIR] [--quiet]
 ///   pantosim modes  CASE   [--set K=V]... [--json] [--shapes FILE.csv] [--convergence]
 ///   pantosim sweep  [CASE] --vary K=...  [--vary ...] [-j N] [--set K=V]... [--out DIR]
-///                          [--json] [--quiet]
+///                          [--resume] [--json] [--quiet]
 ///   pantosim check  CASE   [--set K=V]...
 ///   pantosim assess CASE   [--set K=V]... [--json] [options]   (assess.cpp, docs/statistics.md)
 ///
@@ -18,8 +18,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -67,6 +70,7 @@ struct SweepOptions {
   std::vector<std::string> vary;
   int jobs = 0;
   std::string out_dir;
+  bool resume = false;
   bool json = false;
   bool quiet = false;
 };
@@ -375,7 +379,81 @@ void print_sweep(const std::vector<Vary>& vary, const std::vector<SweepPoint>& p
   table.print(stdout);
 }
 
+/// Where a sweep with --out keeps each finished point (docs/robustness.md): DIR/points/NNNN.json,
+/// written atomically as the point finishes, with its overrides and the fingerprint of its
+/// resolved case, so that --resume takes exactly the points of this grid and this case.
+class PointStore {
+ public:
+  PointStore(const CaseSource& source, const std::vector<std::vector<Override>>& grid,
+             const fs::path& out_dir)
+      : dir_(out_dir / "points"), created_out_(!fs::exists(out_dir)) {
+    fingerprints_.reserve(grid.size());
+    for (const std::vector<Override>& overrides : grid) {
+      std::string text;
+      try {
+        text = load_case(source, overrides).resolved_toml;
+      } catch (const InputError& e) {
+        text = std::string("error: ") + e.what();  // the point fails the same way when run
+      }
+      fingerprints_.push_back(case_fingerprint(text));
+    }
+  }
+
+  /// The points already stored for this grid and case (std::nullopt where none is).
+  std::vector<std::optional<SweepPoint>> known(const std::vector<std::vector<Override>>& grid) {
+    std::vector<std::optional<SweepPoint>> known(grid.size());
+    if (!fs::is_directory(dir_)) return known;
+    remove_temporary_files(dir_);  // left by a killed run: never a whole point
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      const fs::path file = dir_ / sweep_point_file_name(i);
+      std::error_code ec;
+      if (!fs::is_regular_file(file, ec)) continue;
+      std::ifstream in(file, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      known[i] = read_sweep_point_json(text.str(), i, fingerprints_[i], grid[i]);
+    }
+    return known;
+  }
+
+  /// Forget every stored point (a sweep without --resume starts afresh).
+  void clear() {
+    std::error_code ec;
+    if (fs::is_directory(dir_, ec)) fs::remove_all(dir_, ec);
+  }
+
+  /// Store one finished point (called from the sweep's workers, one at a time).
+  void store(std::size_t index, const SweepPoint& point) {
+    if (!dir_ready_) {
+      std::error_code ec;
+      fs::create_directories(dir_, ec);
+      if (ec) {
+        throw std::runtime_error(
+            fmt::format("cannot create the directory {}: {}", dir_.string(), ec.message()));
+      }
+      dir_ready_ = true;
+    }
+    write_file_atomic(dir_ / sweep_point_file_name(index),
+                      sweep_point_json(index, fingerprints_[index], point));
+  }
+
+  /// Undo this call's writes when the sweep produced no result (nothing written after an error).
+  void discard(const fs::path& out_dir) {
+    std::error_code ec;
+    fs::remove_all(created_out_ ? out_dir : dir_, ec);
+  }
+
+ private:
+  fs::path dir_;
+  bool created_out_;
+  bool dir_ready_ = false;
+  std::vector<std::string> fingerprints_;
+};
+
 int command_sweep(const SweepOptions& o) {
+  if (o.resume && o.out_dir.empty()) {
+    throw InputError("--resume", "", "given with --out DIR (the finished points are kept there)");
+  }
   if (!o.out_dir.empty()) check_output_dir(o.out_dir, "--out");
   const CaseSource source = case_source(o.input);
   std::vector<Vary> vary;
@@ -386,17 +464,39 @@ int command_sweep(const SweepOptions& o) {
   for (const Vary& v : vary) {
     for (const std::string& value : v.values) load_case(source, {Override{v.key, value}});
   }
+  const std::vector<std::vector<Override>> grid = sweep_grid(vary);
+
+  // With --out every finished point is stored at once; --resume takes the stored ones.
+  std::optional<PointStore> store;
+  SweepResume resume;
+  if (!o.out_dir.empty()) {
+    store.emplace(source, grid, fs::path(o.out_dir));
+    if (o.resume) {
+      resume.known = store->known(grid);
+    } else {
+      store->clear();
+    }
+    resume.finished = [&store](std::size_t i, const SweepPoint& p) { store->store(i, p); };
+  }
+  if (o.resume && !o.quiet) {
+    const auto num_known = std::count_if(resume.known.begin(), resume.known.end(),
+                                         [](const auto& p) { return p.has_value(); });
+    fmt::print(stderr, "pantosim: note: resuming: {} of {} points already done, {} to run\n",
+               num_known, grid.size(), static_cast<long>(grid.size()) - num_known);
+  }
 
   std::vector<SweepPoint> points;
   {
     ProgressLine progress(!o.quiet, "pantosim: sweep");
-    points = sweep(source, vary, o.jobs,
-                   [&progress](int done, int total) { progress.count(done, total); });
+    points = sweep(
+        source, vary, o.jobs, [&progress](int done, int total) { progress.count(done, total); },
+        resume);
   }
   // When no point ran, the case itself is wrong: report it as an error and write nothing.
   const auto ran = std::find_if(points.begin(), points.end(),
                                 [](const SweepPoint& p) { return p.error.empty(); });
   if (ran == points.end() && !points.empty()) {
+    if (store) store->discard(o.out_dir);
     return error_exit(kExitInput, fmt::format("no sweep point ran; the first failed with: {}",
                                               points.front().error));
   }
@@ -469,8 +569,14 @@ int main(int argc, char** argv) {
       ->required();
   sweep_cmd->add_option("-j,--jobs", sweep_opts.jobs, "worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
-  sweep_cmd->add_option("--out", sweep_opts.out_dir, "write sweep.csv and sweep.json into DIR")
+  sweep_cmd
+      ->add_option("--out", sweep_opts.out_dir,
+                   "write sweep.csv and sweep.json into DIR (each finished point as it "
+                   "completes in DIR/points/)")
       ->type_name("DIR");
+  sweep_cmd->add_flag("--resume", sweep_opts.resume,
+                      "with --out: skip the points already finished in DIR/points/ (an "
+                      "interrupted sweep of the same case and grid)");
   sweep_cmd->add_flag("--json", sweep_opts.json, "print the sweep as JSON only");
   sweep_cmd->add_flag("--quiet,-q", sweep_opts.quiet, "no progress line");
 
@@ -479,6 +585,7 @@ int main(int argc, char** argv) {
   add_case_options(*check_cmd, check, true);
 
   const std::function<int()> assess = add_assess_command(app);
+  const std::function<int()> study = add_study_command(app);
 
   try {
     app.parse(argc, argv);
@@ -493,6 +600,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return command_sweep(sweep_opts);
     if (*check_cmd) return command_check(check);
     if (app.got_subcommand("assess")) return assess();
+    if (app.got_subcommand("study")) return study();
     return error_exit(kExitInput, "no command given");
   } catch (const InputError& e) {
     return error_exit(kExitInput, e.what());

@@ -7,7 +7,9 @@
 #include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -195,7 +197,103 @@ void write_output_files(const std::filesystem::path& dir, const std::vector<Outp
     throw std::runtime_error(fmt::format("cannot create the output directory {}: {}", dir.string(),
                                          ec ? ec.message() : "not a directory"));
   }
+  if (files.empty()) return;
+  // The marker goes first, so that a kill part-way never leaves an old marker beside new files.
+  const std::filesystem::path marker = dir / files.back().name;
+  if (::unlink(marker.c_str()) != 0 && errno != ENOENT) {
+    throw_write_error(marker, "cannot remove the old completion marker", errno);
+  }
+  sync_directory(dir);
   for (const OutputFile& f : files) write_file_atomic(dir / f.name, f.content);
+}
+
+void remove_temporary_files(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 5 && name.front() == '.' && name.ends_with(".tmp")) {
+      std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
+// ---- sweep points ---------------------------------------------------------------------------
+
+std::string case_fingerprint(std::string_view resolved_toml) {
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a, 64 bits
+  for (const char ch : resolved_toml) {
+    hash ^= static_cast<unsigned char>(ch);
+    hash *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", hash);
+}
+
+std::string sweep_point_file_name(std::size_t index) { return fmt::format("{:04d}.json", index); }
+
+std::string sweep_point_json(std::size_t index, std::string_view fingerprint,
+                             const SweepPoint& point) {
+  json overrides = json::array();
+  for (const Override& o : point.overrides) overrides.push_back(o.key + "=" + o.value);
+  json statistics = json::array();
+  for (const ContactStatistics& s : point.statistics) statistics.push_back(contact_json(s));
+  json out{{"index", index},
+           {"fingerprint", std::string(fingerprint)},
+           {"overrides", std::move(overrides)},
+           {"error", point.error.empty() ? json(nullptr) : json(point.error)},
+           {"statistics", std::move(statistics)}};
+  return out.dump(2) + "\n";
+}
+
+std::optional<SweepPoint> read_sweep_point_json(std::string_view text, std::size_t index,
+                                                std::string_view fingerprint,
+                                                const std::vector<Override>& overrides) {
+  // A double as written by contact_json: a number, or null for a non-finite value.
+  auto number = [](const json& j) {
+    return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  };
+  try {
+    const json j = json::parse(text);
+    if (j.at("index").get<std::size_t>() != index ||
+        j.at("fingerprint").get<std::string>() != fingerprint) {
+      return std::nullopt;
+    }
+    const json& written = j.at("overrides");
+    if (written.size() != overrides.size()) return std::nullopt;
+    for (std::size_t k = 0; k < overrides.size(); ++k) {
+      if (written[k].get<std::string>() != overrides[k].key + "=" + overrides[k].value) {
+        return std::nullopt;
+      }
+    }
+    SweepPoint point;
+    point.overrides = overrides;
+    if (!j.at("error").is_null()) point.error = j["error"].get<std::string>();
+    for (const json& c : j.at("statistics")) {
+      ContactStatistics s;
+      s.max = number(c.at("max_n"));
+      s.min = number(c.at("min_n"));
+      s.mean = number(c.at("mean_n"));
+      s.std = number(c.at("std_n"));
+      s.percent_variation = number(c.at("percent_variation"));
+      s.t_max = number(c.at("t_max_s"));
+      s.t_min = number(c.at("t_min_s"));
+      s.x_max = number(c.at("x_max_m"));
+      s.x_min = number(c.at("x_min_m"));
+      s.loss_of_contact = c.at("loss_of_contact").get<bool>();
+      s.loss_fraction = number(c.at("loss_fraction"));
+      for (const json& e : c.at("loss_events")) {
+        s.loss_events.push_back({number(e.at("start_time_s")), number(e.at("start_position_m")),
+                                 number(e.at("duration_s"))});
+      }
+      s.window_start_time = number(c.at("window_start_s"));
+      s.window_end_time = number(c.at("window_end_s"));
+      s.num_samples = c.at("num_samples").get<int>();
+      s.static_uplift = number(c.at("static_uplift_n"));
+      point.statistics.push_back(std::move(s));
+    }
+    return point;
+  } catch (const json::exception&) {
+    return std::nullopt;  // not a whole point file: run the point again
+  }
 }
 
 // ---- CSV ------------------------------------------------------------------------------------

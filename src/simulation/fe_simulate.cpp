@@ -18,16 +18,14 @@
 #include <cmath>
 
 #include "pantosim/error.hpp"
+#include "pantosim/simulation/run_plan.hpp"
 
 namespace pantosim {
 namespace {
 
-constexpr double kKmh = 3.6;
 constexpr double kLocalTolerance = 1e-14;  // relative truncation of the local responses
+constexpr long kStiffnessResync = 64;       // steps between exact products K0 up, K0 vp
 
-[[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& valid) {
-  throw InputError(key, value, valid);
-}
 
 double at(const Eigen::VectorXd& x, int dof) { return dof < 0 ? 0.0 : x(dof); }
 
@@ -38,6 +36,55 @@ void mass_times(const FeSimulationData& d, const double* x, double* y) {
     for (int i = 0; i < d.mass.size(); ++i) y[i] = m[i] * x[i];
   } else {
     d.mass.multiply(x, y);
+  }
+}
+
+// Constants of the vector passes of one step (Newmark/HHT, Rayleigh damping).
+struct StepConstants {
+  double dt, al, cu, cvel, bR, aR;  // step, alpha, predictor weights, Rayleigh b and a
+  double bu, gv;                    // beta dt^2, gamma dt: corrector weights
+  double cm1, inv_ck;               // 1 + (1+alpha) gamma dt aR; 1 / ((1+alpha)(gamma dt bR + beta dt^2))
+  double c_up, c_vp;                // K0 a1 weights advancing K0 up and K0 vp
+  double inv_1pal;                  // 1 / (1 + alpha)
+};
+
+// Predictors up, vp and rhs_base = alpha r0 - (1+alpha) (K0 up + bR K0 vp + aR M vp), copied
+// into a0. `mv` is M vp for a consistent mass, the diagonal of M for a lumped one (kLumped).
+// One fused pass; __restrict lets the compiler vectorise it.
+template <bool kLumped>
+void predict(int n, const StepConstants& c, const double* __restrict u, const double* __restrict v,
+             const double* __restrict a, const double* __restrict ku, const double* __restrict kv,
+             const double* __restrict mv, const double* __restrict r0, double* __restrict up,
+             double* __restrict vp, double* __restrict base, double* __restrict a0) {
+  for (int i = 0; i < n; ++i) {
+    const double vpi = v[i] + c.cvel * a[i];
+    up[i] = u[i] + c.dt * v[i] + c.cu * a[i];
+    if constexpr (kLumped) vp[i] = vpi;
+    const double mvp = kLumped ? mv[i] * vpi : mv[i];
+    const double bi = c.al * r0[i] - (1.0 + c.al) * (ku[i] + c.bR * kv[i] + c.aR * mvp);
+    base[i] = bi;
+    a0[i] = bi;
+  }
+}
+
+// Newmark corrector from a1 (in a0): u, v, a; K0 a1 = (S0 a1 - cm1 M a1) / ck with S0 a1 in
+// `s0a`, which advances K0 up, K0 vp to the next predictors; HHT: (1+alpha) r1 = alpha r0 -
+// M a1 (+ the contact loads, added by the caller). `ma` as `mv` in predict().
+template <bool kLumped>
+void correct(int n, const StepConstants& c, const double* __restrict a0, const double* __restrict up,
+             const double* __restrict vp, const double* __restrict s0a, const double* __restrict ma,
+             double* __restrict u, double* __restrict v, double* __restrict a, double* __restrict ku,
+             double* __restrict kv, double* __restrict r) {
+  for (int i = 0; i < n; ++i) {
+    const double a1 = a0[i];
+    const double ma1 = kLumped ? ma[i] * a1 : ma[i];
+    const double ka = (s0a[i] - c.cm1 * ma1) * c.inv_ck;
+    u[i] = up[i] + c.bu * a1;
+    v[i] = vp[i] + c.gv * a1;
+    a[i] = a1;
+    ku[i] += c.dt * kv[i] + c.c_up * ka;
+    kv[i] += c.c_vp * ka;
+    r[i] = (c.al * r[i] - ma1) * c.inv_1pal;
   }
 }
 
@@ -250,87 +297,21 @@ int solve_contact(const std::vector<MovingPantograph>& pantographs, FeSimulation
 FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& statics,
                                        const std::vector<MovingPantograph>& pantographs,
                                        const RunConfig& run) {
-  if (pantographs.empty()) fail("pantographs", "[]", "give at least one pantograph ([[pantographs]])");
+  // The run checks of the modal method (validate_run), without its RK4 step limit (the FE
+  // scheme is implicit).
   const CatenaryModel& cat = model.catenary;
+  const RunPlan plan = validate_run(cat, run, pantographs.size());
   const double L = cat.length;
-  // The run checks of the modal method, without its RK4 step limit (the FE scheme is implicit).
-  if (!(std::isfinite(run.speed) && run.speed > 0.0)) {
-    fail("run.speed_kmh", format_value(run.speed * kKmh), "must be a finite speed > 0 km/h");
-  }
-  if (!(run.start_position >= 0.0 && run.start_position < L)) {
-    fail("run.start_m", format_value(run.start_position),
-         fmt::format("must lie on the line, 0 <= start_m < {} m", format_value(L)));
-  }
-  const double end = std::isnan(run.end_position) ? L : run.end_position;
-  if (!(end > run.start_position && end <= L)) {
-    fail("run.end_m", format_value(end),
-         fmt::format("must lie after start_m ({} m) and on the line (<= {} m)",
-                     format_value(run.start_position), format_value(L)));
-  }
-  const double duration = (end - run.start_position) / run.speed;
-  if (!(std::isfinite(run.time_step) && run.time_step > 0.0 && run.time_step <= duration)) {
-    fail("run.time_step_s", format_value(run.time_step),
-         fmt::format("must be > 0 and no longer than the run ({} s)", format_value(duration)));
-  }
-  if (!(run.output_interval >= 0.0 && std::isfinite(run.output_interval))) {
-    fail("run.output_interval_s", format_value(run.output_interval), "must be >= 0 (0 = every step)");
-  }
   FeSimulationData d;
   d.length = L;
   d.speed = run.speed;
   d.start_position = run.start_position;
   d.time_step = run.time_step;
-  d.num_steps = static_cast<long>(std::ceil(duration / run.time_step - 1e-9));
-  if (d.num_steps > 500'000'000L) {
-    fail("run.time_step_s", format_value(run.time_step), fmt::format("gives {} steps; at most 5e8 steps per run", d.num_steps));
-  }
-  if (run.output_interval > 0.0) {
-    const double ratio = run.output_interval / run.time_step;
-    d.output_stride = std::max(1L, std::lround(ratio));
-    if (std::abs(ratio - static_cast<double>(d.output_stride)) > 1e-6 * ratio) {
-      fail("run.output_interval_s", format_value(run.output_interval),
-           fmt::format("must be a whole multiple of time_step_s ({} s)", format_value(run.time_step)));
-    }
-  }
-  const double t_end = static_cast<double>(d.num_steps) * run.time_step;
-  std::vector<double> snapshot_times = run.snapshot_times;
-  for (size_t i = 0; i < snapshot_times.size(); ++i) {
-    if (!(snapshot_times[i] >= 0.0 && snapshot_times[i] <= t_end)) {
-      fail(fmt::format("run.snapshot_times_s[{}]", i), format_value(snapshot_times[i]),
-           fmt::format("must lie within the run, 0..{} s", format_value(t_end)));
-    }
-  }
-  if (!(run.snapshot_interval >= 0.0 && std::isfinite(run.snapshot_interval))) {
-    fail("run.snapshot_interval_s", format_value(run.snapshot_interval), "must be >= 0 (0 = none)");
-  }
-  if (run.snapshot_interval > 0.0) {
-    const long count = static_cast<long>(std::floor(t_end / run.snapshot_interval + 1e-9));
-    if (count > 100000) fail("run.snapshot_interval_s", format_value(run.snapshot_interval), "gives more than 100000 snapshots");
-    for (long k = 0; k <= count; ++k) snapshot_times.push_back(static_cast<double>(k) * run.snapshot_interval);
-  }
-  for (double t : snapshot_times) d.snapshot_steps.push_back(std::lround(t / run.time_step));
-  std::sort(d.snapshot_steps.begin(), d.snapshot_steps.end());
-  d.snapshot_steps.erase(std::unique(d.snapshot_steps.begin(), d.snapshot_steps.end()), d.snapshot_steps.end());
-  if (run.snapshot_points < 0 || run.snapshot_points > 1000000) {
-    fail("run.snapshot_points", std::to_string(run.snapshot_points), "must be in 0..1000000 (0 = one per metre)");
-  }
-  const int num_points = run.snapshot_points > 0 ? run.snapshot_points : static_cast<int>(std::floor(L)) + 1;
-  const StatisticsWindow& win = run.window;
-  const bool by_x = !std::isnan(win.x_min) || !std::isnan(win.x_max);
-  const bool by_t = !std::isnan(win.t_min) || !std::isnan(win.t_max);
-  if (by_x && by_t) fail("run.window", "", "give the window by position (x_min_m, x_max_m) or by time (t_min_s, t_max_s), not both");
-  if (by_x) {
-    const double lo = std::isnan(win.x_min) ? run.start_position : win.x_min;
-    const double hi = std::isnan(win.x_max) ? end : win.x_max;
-    if (!(lo >= 0.0 && lo < end)) fail("run.window.x_min_m", format_value(lo), fmt::format("must lie within the run, 0..{} m", format_value(end)));
-    if (!(hi > lo && hi <= L)) fail("run.window.x_max_m", format_value(hi), fmt::format("must lie after x_min_m ({} m) and on the line (<= {} m)", format_value(lo), format_value(L)));
-  }
-  if (by_t) {
-    const double lo = std::isnan(win.t_min) ? 0.0 : win.t_min;
-    const double hi = std::isnan(win.t_max) ? t_end : win.t_max;
-    if (!(lo >= 0.0 && lo < t_end)) fail("run.window.t_min_s", format_value(lo), fmt::format("must lie within the run, 0..{} s", format_value(t_end)));
-    if (!(hi > lo && hi <= t_end + 1e-12)) fail("run.window.t_max_s", format_value(hi), fmt::format("must lie after t_min_s and within the run (<= {} s)", format_value(t_end)));
-  }
+  d.num_steps = plan.num_steps;
+  d.output_stride = plan.output_stride;
+  d.snapshot_steps = plan.snapshot_steps;
+  const double t_end = plan.end_time;
+  const int num_points = static_cast<int>(plan.snapshot_positions.size());
 
   // Integrator constants.
   const FeSpec& fe = model.fe;
@@ -383,7 +364,7 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
   }
   d.panto_state = Eigen::VectorXd::Zero(num_states);
   d.panto_rate = Eigen::VectorXd::Zero(num_states);
-  d.u = d.v = d.a = d.internal = Eigen::VectorXd::Zero(n);
+  d.u = d.v = d.a = d.internal = d.stiffness_up = d.stiffness_vp = Eigen::VectorXd::Zero(n);
   d.up = d.vp = d.rhs_base = d.rhs = d.a0 = d.work = Eigen::VectorXd::Zero(n);
   d.scratch = Eigen::VectorXd::Zero(std::max(n, num_states));
   d.response.assign(static_cast<size_t>(P), Eigen::VectorXd::Zero(n));
@@ -448,7 +429,7 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
   r.num_steps = d.num_steps;
   r.duration = t_end;
   for (const WireSpec& w : cat.wires) r.wire_names.push_back(w.name);
-  for (int k = 0; k < num_points; ++k) r.snapshot_positions.push_back(num_points > 1 ? L * k / (num_points - 1) : 0.0);
+  r.snapshot_positions = plan.snapshot_positions;
   d.snapshot_element.assign(cat.wires.size(), std::vector<int>(static_cast<size_t>(num_points), -1));
   d.snapshot_shape.assign(cat.wires.size(), std::vector<std::array<double, 4>>(static_cast<size_t>(num_points)));
   for (int w = 0; w < cat.num_wires(); ++w) {
@@ -520,28 +501,51 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   double* rhs = d.rhs.data();
   double* base = d.rhs_base.data();
 
-  // Predictors, and the internal force at them: K0 (up + bR vp) + aR M vp.
-  const double cu = (0.5 - be) * dt * dt;
-  const double cvel = (1.0 - ga) * dt;
-  for (int i = 0; i < n; ++i) {
-    up[i] = u[i] + dt * v[i] + cu * a[i];
-    vp[i] = v[i] + cvel * a[i];
-    rhs[i] = up[i] + d.rayleigh_stiffness * vp[i];
+  // Predictors, and rhs_base = alpha r0 - (1+alpha) r(up, vp) - alpha f0 (+ (1+alpha) f1
+  // through the responses), r(up, vp) = K0 (up + bR vp) + aR M vp, with K0 up and K0 vp from
+  // the recursion (exact products at step 0 and every kStiffnessResync steps). a0 starts as a
+  // copy of rhs_base.
+  StepConstants sc{};
+  sc.dt = dt;
+  sc.al = al;
+  sc.cu = (0.5 - be) * dt * dt;
+  sc.cvel = (1.0 - ga) * dt;
+  sc.bR = d.rayleigh_stiffness;
+  sc.aR = d.rayleigh_mass;
+  sc.bu = be * dt * dt;
+  sc.gv = ga * dt;
+  sc.cm1 = 1.0 + (1.0 + al) * ga * dt * sc.aR;
+  sc.inv_ck = 1.0 / ((1.0 + al) * (ga * dt * sc.bR + be * dt * dt));
+  sc.c_up = sc.bu + dt * sc.gv + sc.cu;
+  sc.c_vp = sc.gv + sc.cvel;
+  sc.inv_1pal = 1.0 / (1.0 + al);
+  double* ku = d.stiffness_up.data();
+  double* kv = d.stiffness_vp.data();
+  double* a0 = d.a0.data();
+  const double* m = d.mass.diagonal_entries().data();
+  if (d.step_index % kStiffnessResync == 0) {
+    for (int i = 0; i < n; ++i) {
+      up[i] = u[i] + dt * v[i] + sc.cu * a[i];
+      vp[i] = v[i] + sc.cvel * a[i];
+    }
+    d.stiffness_rows.multiply(up, ku);
+    d.stiffness_rows.multiply(vp, kv);
   }
-  d.stiffness_rows.multiply(rhs, base);
-  if (d.rayleigh_mass != 0.0) {
-    mass_times(d, vp, rhs);
-    for (int i = 0; i < n; ++i) base[i] += d.rayleigh_mass * rhs[i];
+  if (d.lumped) {
+    predict<true>(n, sc, u, v, a, ku, kv, m, d.internal.data(), up, vp, base, a0);
+  } else {
+    for (int i = 0; i < n; ++i) vp[i] = v[i] + sc.cvel * a[i];
+    d.mass.multiply(vp, rhs);
+    predict<false>(n, sc, u, v, a, ku, kv, rhs, d.internal.data(), up, d.scratch.data(), base, a0);
   }
-  // rhs_base = alpha r0 - (1+alpha) r(up, vp) - alpha f0 (+ (1+alpha) f1 through the responses).
-  const double* r0 = d.internal.data();
-  for (int i = 0; i < n; ++i) base[i] = al * r0[i] - (1.0 + al) * base[i];
   if (al != 0.0) {
     for (int p = 0; p < P; ++p) {
       const FeContactPoint& c = d.contact[static_cast<size_t>(p)];
       for (int j = 0; j < 4; ++j) {
         const int dof = c.dofs[static_cast<size_t>(j)];
-        if (dof >= 0) base[dof] -= al * d.contact_force(p) * c.shape[static_cast<size_t>(j)];
+        if (dof < 0) continue;
+        base[dof] -= al * d.contact_force(p) * c.shape[static_cast<size_t>(j)];
+        a0[dof] = base[dof];
       }
     }
   }
@@ -558,14 +562,14 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   bool settled = false;
   for (int pass = 1; pass <= d.max_iterations; ++pass) {
     // Right-hand side with the slack corrections at the predictor, and the free solve.
-    for (int i = 0; i < n; ++i) d.a0(i) = base[i];
+    if (pass > 1) std::copy(base, base + n, a0);
     for (size_t k = 0; k < D; ++k) {
       const double c = dropper_correction(d, k, d.up, d.trial_slack[k] != 0);
       if (c == 0.0) continue;
       if (d.dropper_upper[k] >= 0) d.a0(d.dropper_upper[k]) -= (1.0 + al) * c;
       if (d.dropper_lower[k] >= 0) d.a0(d.dropper_lower[k]) += (1.0 + al) * c;
     }
-    d.factor.solve(d.a0.data());
+    d.factor.solve(a0);
     ++d.statistics.solves;
     // Local responses to unit contact loads and the compliance between contact points.
     for (int p = 0; p < P; ++p) {
@@ -628,24 +632,41 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     d.trial_slack = d.factored_slack;  // the last solve was made with the factored states
   }
 
-  // Accept: a = a0 + (1+alpha) sum_p F_p s_p, then the Newmark updates.
-  for (int i = 0; i < n; ++i) a[i] = d.a0(i);
+  // Accept: a1 = a0 + (1+alpha) sum_p F_p s_p (in a0), then the Newmark updates.
   for (int p = 0; p < P; ++p) {
     const double f = (1.0 + al) * d.z(num_states + p);
-    const Eigen::VectorXd& s = d.response[static_cast<size_t>(p)];
-    for (int i = d.response_first[static_cast<size_t>(p)]; i <= d.response_last[static_cast<size_t>(p)]; ++i) a[i] += f * s(i);
+    const double* s = d.response[static_cast<size_t>(p)].data();
+    for (int i = d.response_first[static_cast<size_t>(p)]; i <= d.response_last[static_cast<size_t>(p)]; ++i) a0[i] += f * s[i];
   }
-  const double bu = be * dt * dt;
-  const double gv = ga * dt;
-  for (int i = 0; i < n; ++i) {
-    u[i] = up[i] + bu * a[i];
-    v[i] = vp[i] + gv * a[i];
+  // S0 a1 = rhs - (S - S0) a1: rhs_base plus the sparse parts of the solved right-hand side
+  // (slack corrections, contact loads) minus the slack droppers' change of S. Then
+  // K0 a1 = (S0 a1 - (1 + cm) M a1) / ck advances K0 up and K0 vp to the next predictors.
+  const double slack_scale = (1.0 + al) * be * dt * dt;
+  for (size_t k = 0; k < D; ++k) {
+    const bool s = d.factored_slack[k] != 0;
+    const int iu = d.dropper_upper[k];
+    const int il = d.dropper_lower[k];
+    const double c = (1.0 + al) * dropper_correction(d, k, d.up, s);
+    double change = 0.0;
+    if (s) change = slack_scale * (d.dropper_kc[k] - d.dropper_k[k]) * ((iu >= 0 ? a0[iu] : 0.0) - (il >= 0 ? a0[il] : 0.0));
+    if (iu >= 0) base[iu] -= c + change;
+    if (il >= 0) base[il] += c + change;
   }
+  for (int p = 0; p < P; ++p) {
+    const FeContactPoint& c = d.next_contact[static_cast<size_t>(p)];
+    for (int j = 0; j < 4; ++j) {
+      const int dof = c.dofs[static_cast<size_t>(j)];
+      if (dof >= 0) base[dof] += (1.0 + al) * d.z(num_states + p) * c.shape[static_cast<size_t>(j)];
+    }
+  }
+  if (d.lumped) {
+    correct<true>(n, sc, a0, up, vp, base, m, u, v, a, ku, kv, d.internal.data());
+  } else {
+    d.mass.multiply(a0, rhs);
+    correct<false>(n, sc, a0, up, vp, base, rhs, u, v, a, ku, kv, d.internal.data());
+  }
+  double* r = d.internal.data();
   if (al != 0.0) {
-    // r1 from the equation itself: (1+alpha) r1 = (1+alpha) f1 - alpha f0 + alpha r0 - M a1.
-    double* r = d.internal.data();
-    mass_times(d, a, rhs);
-    for (int i = 0; i < n; ++i) r[i] = (al * r[i] - rhs[i]) / (1.0 + al);
     for (int p = 0; p < P; ++p) {
       const FeContactPoint& c0 = d.contact[static_cast<size_t>(p)];
       const FeContactPoint& c1 = d.next_contact[static_cast<size_t>(p)];

@@ -7,11 +7,10 @@
 #include <numbers>
 
 #include "pantosim/error.hpp"
+#include "pantosim/simulation/run_plan.hpp"
 
 namespace pantosim {
 namespace {
-
-constexpr double kKmh = 3.6;  // (km/h) per (m/s), for messages
 
 [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& valid) {
   throw InputError(key, value, valid);
@@ -155,107 +154,32 @@ std::vector<MovingPantograph> make_pantographs(const std::vector<PantographSpec>
 SimulationData prepare_simulation(const CatenaryModel& model, const ModalBasis& modes,
                                   const std::vector<MovingPantograph>& pantographs,
                                   const RunConfig& run) {
-  if (pantographs.empty()) fail("pantographs", "[]", "give at least one pantograph ([[pantographs]])");
+  // The shared run checks, with the RK4 step limit at the step check.
+  const RunPlan plan = validate_run(model, run, pantographs.size(), [&](double time_step) {
+    const StepCheck check = check_step(modes, pantographs);
+    if (time_step > check.max_stable_step) {
+      // Suggest a round step below the limit.
+      const double suggestion = std::pow(10.0, std::floor(std::log10(check.max_stable_step)));
+      const double nice = check.max_stable_step >= 5 * suggestion   ? 5 * suggestion
+                          : check.max_stable_step >= 2 * suggestion ? 2 * suggestion
+                                                                    : suggestion;
+      fail("run.time_step_s", format_value(time_step),
+           fmt::format("too large for RK4: the fastest rate of the coupled system is {:.4g} 1/s, "
+                       "stable steps are <= {:.4g} s; use for example time_step_s = {}",
+                       check.max_rate, check.max_stable_step, format_value(nice)));
+    }
+  });
   const double L = model.length;
-  if (!(std::isfinite(run.speed) && run.speed > 0.0)) {
-    fail("run.speed_kmh", format_value(run.speed * kKmh), "must be a finite speed > 0 km/h");
-  }
-  if (!(run.start_position >= 0.0 && run.start_position < L)) {
-    fail("run.start_m", format_value(run.start_position),
-         fmt::format("must lie on the line, 0 <= start_m < {} m", format_value(L)));
-  }
-  const double end = std::isnan(run.end_position) ? L : run.end_position;
-  if (!(end > run.start_position && end <= L)) {
-    fail("run.end_m", format_value(end),
-         fmt::format("must lie after start_m ({} m) and on the line (<= {} m)",
-                     format_value(run.start_position), format_value(L)));
-  }
-  const double duration = (end - run.start_position) / run.speed;
-  if (!(std::isfinite(run.time_step) && run.time_step > 0.0 && run.time_step <= duration)) {
-    fail("run.time_step_s", format_value(run.time_step),
-         fmt::format("must be > 0 and no longer than the run ({} s)", format_value(duration)));
-  }
-  const StepCheck check = check_step(modes, pantographs);
-  if (run.time_step > check.max_stable_step) {
-    // Suggest a round step below the limit.
-    const double suggestion = std::pow(10.0, std::floor(std::log10(check.max_stable_step)));
-    const double nice = check.max_stable_step >= 5 * suggestion   ? 5 * suggestion
-                        : check.max_stable_step >= 2 * suggestion ? 2 * suggestion
-                                                                  : suggestion;
-    fail("run.time_step_s", format_value(run.time_step),
-         fmt::format("too large for RK4: the fastest rate of the coupled system is {:.4g} 1/s, "
-                     "stable steps are <= {:.4g} s; use for example time_step_s = {}",
-                     check.max_rate, check.max_stable_step, format_value(nice)));
-  }
-  if (!(run.output_interval >= 0.0 && std::isfinite(run.output_interval))) {
-    fail("run.output_interval_s", format_value(run.output_interval), "must be >= 0 (0 = every step)");
-  }
-
   SimulationData d;
   d.length = L;
   d.speed = run.speed;
   d.start_position = run.start_position;
   d.time_step = run.time_step;
-  d.num_steps = static_cast<long>(std::ceil(duration / run.time_step - 1e-9));
-  if (d.num_steps > 500'000'000L) {
-    fail("run.time_step_s", format_value(run.time_step),
-         fmt::format("gives {} steps; at most 5e8 steps per run", d.num_steps));
-  }
-  if (run.output_interval > 0.0) {
-    const double ratio = run.output_interval / run.time_step;
-    d.output_stride = std::max(1L, std::lround(ratio));
-    if (std::abs(ratio - static_cast<double>(d.output_stride)) > 1e-6 * ratio) {
-      fail("run.output_interval_s", format_value(run.output_interval),
-           fmt::format("must be a whole multiple of time_step_s ({} s)", format_value(run.time_step)));
-    }
-  }
-  const double t_end = static_cast<double>(d.num_steps) * run.time_step;
-
-  // Snapshots: explicit times plus every snapshot_interval from t = 0.
-  std::vector<double> snapshot_times = run.snapshot_times;
-  for (size_t i = 0; i < snapshot_times.size(); ++i) {
-    const double t = snapshot_times[i];
-    if (!(t >= 0.0 && t <= t_end)) {
-      fail(fmt::format("run.snapshot_times_s[{}]", i), format_value(t),
-           fmt::format("must lie within the run, 0..{} s", format_value(t_end)));
-    }
-  }
-  if (!(run.snapshot_interval >= 0.0 && std::isfinite(run.snapshot_interval))) {
-    fail("run.snapshot_interval_s", format_value(run.snapshot_interval), "must be >= 0 (0 = none)");
-  }
-  if (run.snapshot_interval > 0.0) {
-    const long count = static_cast<long>(std::floor(t_end / run.snapshot_interval + 1e-9));
-    if (count > 100000) {
-      fail("run.snapshot_interval_s", format_value(run.snapshot_interval), "gives more than 100000 snapshots");
-    }
-    for (long k = 0; k <= count; ++k) snapshot_times.push_back(static_cast<double>(k) * run.snapshot_interval);
-  }
-  for (double t : snapshot_times) d.snapshot_steps.push_back(std::lround(t / run.time_step));
-  std::sort(d.snapshot_steps.begin(), d.snapshot_steps.end());
-  d.snapshot_steps.erase(std::unique(d.snapshot_steps.begin(), d.snapshot_steps.end()), d.snapshot_steps.end());
-  if (run.snapshot_points < 0 || run.snapshot_points > 1000000) {
-    fail("run.snapshot_points", std::to_string(run.snapshot_points), "must be in 0..1000000 (0 = one per metre)");
-  }
-  const int num_points = run.snapshot_points > 0 ? run.snapshot_points
-                                                 : static_cast<int>(std::floor(L)) + 1;
-
-  // Statistics window: by position or by time, inside the run.
-  const StatisticsWindow& w = run.window;
-  const bool by_x = !std::isnan(w.x_min) || !std::isnan(w.x_max);
-  const bool by_t = !std::isnan(w.t_min) || !std::isnan(w.t_max);
-  if (by_x && by_t) fail("run.window", "", "give the window by position (x_min_m, x_max_m) or by time (t_min_s, t_max_s), not both");
-  if (by_x) {
-    const double lo = std::isnan(w.x_min) ? run.start_position : w.x_min;
-    const double hi = std::isnan(w.x_max) ? end : w.x_max;
-    if (!(lo >= 0.0 && lo < end)) fail("run.window.x_min_m", format_value(lo), fmt::format("must lie within the run, 0..{} m", format_value(end)));
-    if (!(hi > lo && hi <= L)) fail("run.window.x_max_m", format_value(hi), fmt::format("must lie after x_min_m ({} m) and on the line (<= {} m)", format_value(lo), format_value(L)));
-  }
-  if (by_t) {
-    const double lo = std::isnan(w.t_min) ? 0.0 : w.t_min;
-    const double hi = std::isnan(w.t_max) ? t_end : w.t_max;
-    if (!(lo >= 0.0 && lo < t_end)) fail("run.window.t_min_s", format_value(lo), fmt::format("must lie within the run, 0..{} s", format_value(t_end)));
-    if (!(hi > lo && hi <= t_end + 1e-12)) fail("run.window.t_max_s", format_value(hi), fmt::format("must lie after t_min_s and within the run (<= {} s)", format_value(t_end)));
-  }
+  d.num_steps = plan.num_steps;
+  d.output_stride = plan.output_stride;
+  d.snapshot_steps = plan.snapshot_steps;
+  const double t_end = plan.end_time;
+  const int num_points = static_cast<int>(plan.snapshot_positions.size());
 
   // Sizes and buffers.
   const int N = modes.num_modes();
@@ -291,7 +215,7 @@ SimulationData prepare_simulation(const CatenaryModel& model, const ModalBasis& 
   {
     std::vector<double> s(static_cast<size_t>(M));
     for (int k = 0; k < num_points; ++k) {
-      const double x = num_points > 1 ? L * k / (num_points - 1) : 0.0;
+      const double x = plan.snapshot_positions[static_cast<size_t>(k)];
       sine_terms_at(x, L, M, s.data());
       for (int m = 0; m < M; ++m) d.snapshot_sines(k, m) = s[static_cast<size_t>(m)];
       d.result.snapshot_positions.push_back(x);

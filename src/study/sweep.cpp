@@ -138,12 +138,7 @@ Vary parse_vary(std::string_view text) {
   return vary;
 }
 
-std::vector<SweepPoint> sweep(const CaseSource& source, const std::vector<Vary>& vary,
-                              int threads, const std::function<void(int, int)>& progress) {
-  if (threads < 0) {
-    throw InputError("threads", fmt::format("{}", threads), "0 (all cores) or a count >= 1");
-  }
-  // The grid, first Vary slowest (odometer order: the last key turns fastest).
+std::vector<std::vector<Override>> sweep_grid(const std::vector<Vary>& vary) {
   std::size_t num_points = 1;
   for (std::size_t k = 0; k < vary.size(); ++k) {
     if (vary[k].values.empty()) throw InputError("--vary", vary[k].key, "at least one value");
@@ -158,37 +153,74 @@ std::vector<SweepPoint> sweep(const CaseSource& source, const std::vector<Vary>&
                        fmt::format("a grid of at most {} points", kMaxVaryValues));
     }
   }
-  std::vector<SweepPoint> points(num_points);
+  std::vector<std::vector<Override>> grid(num_points);
   for (std::size_t i = 0; i < num_points; ++i) {
     std::size_t rest = i;
-    points[i].overrides.resize(vary.size());
+    grid[i].resize(vary.size());
     for (std::size_t k = vary.size(); k-- > 0;) {
       const std::vector<std::string>& values = vary[k].values;
-      points[i].overrides[k] = Override{vary[k].key, values[rest % values.size()]};
+      grid[i][k] = Override{vary[k].key, values[rest % values.size()]};
       rest /= values.size();
     }
+  }
+  return grid;
+}
+
+std::vector<SweepPoint> sweep(const CaseSource& source, const std::vector<Vary>& vary,
+                              int threads, const std::function<void(int, int)>& progress,
+                              const SweepResume& resume) {
+  if (threads < 0) {
+    throw InputError("threads", fmt::format("{}", threads), "0 (all cores) or a count >= 1");
+  }
+  std::vector<std::vector<Override>> grid = sweep_grid(vary);
+  const std::size_t num_points = grid.size();
+  if (!resume.known.empty() && resume.known.size() != num_points) {
+    throw InputError("known points", fmt::format("{}", resume.known.size()),
+                     fmt::format("none or one per grid point ({})", num_points));
+  }
+  // Known points are copied; the others are queued in grid order.
+  std::vector<SweepPoint> points(num_points);
+  std::vector<std::size_t> queue;
+  for (std::size_t i = 0; i < num_points; ++i) {
+    if (!resume.known.empty() && resume.known[i]) points[i] = *resume.known[i];
+    else queue.push_back(i);
+    points[i].overrides = std::move(grid[i]);
   }
 
   // Worker pool: each worker takes the next unclaimed point. Each point is computed alone from
   // its own inputs, so neither the thread count nor the order of completion changes a result.
-  int num_workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  num_workers = std::max(1, std::min(num_workers, static_cast<int>(num_points)));
   const int total = static_cast<int>(num_points);
+  const int num_known = static_cast<int>(num_points - queue.size());
+  int num_workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  num_workers = std::max(1, std::min(num_workers, static_cast<int>(queue.size())));
+  if (queue.empty()) num_workers = 0;
 
   std::mutex mutex;
   std::condition_variable changed;
+  std::mutex finished_mutex;          // serialises resume.finished
   std::size_t next = 0;
-  int done = 0;
-  bool stop = false;  // set when the progress callback throws: the workers finish early
+  int done = num_known;
+  bool stop = false;  // set when a callback throws: the workers finish early
+  std::exception_ptr failure;
   auto worker = [&] {
     for (;;) {
       std::size_t i = 0;
       {
         std::lock_guard lock(mutex);
-        if (stop || next == num_points) return;
-        i = next++;
+        if (stop || next == queue.size()) return;
+        i = queue[next++];
       }
       run_point(source, points[i]);
+      if (resume.finished) {
+        std::lock_guard serial(finished_mutex);
+        try {
+          resume.finished(i, points[i]);
+        } catch (...) {
+          std::lock_guard lock(mutex);
+          if (!failure) failure = std::current_exception();
+          stop = true;
+        }
+      }
       {
         std::lock_guard lock(mutex);
         ++done;
@@ -206,25 +238,29 @@ std::vector<SweepPoint> sweep(const CaseSource& source, const std::vector<Vary>&
     if (pool.empty()) throw;
   }
 
-  // The calling thread reports progress while the workers run.
-  std::exception_ptr failure;
+  // The calling thread reports progress while the workers run. A stopped sweep ends when every
+  // started point has finished (the workers then leave; `done` stops growing).
   {
     std::unique_lock lock(mutex);
-    int reported = 0;
-    while (reported < total) {
-      changed.wait(lock, [&] { return done > reported; });
+    int reported = num_known;
+    bool first = reported > 0;  // report the known points before waiting for the first new one
+    while (reported < total && !stop) {
+      if (!first) changed.wait(lock, [&] { return done > reported || stop; });
+      first = false;
+      if (stop) break;
       reported = done;
-      if (progress && !failure) {
+      if (progress) {
         lock.unlock();
+        std::exception_ptr thrown;
         try {
           progress(reported, total);
         } catch (...) {
-          failure = std::current_exception();
+          thrown = std::current_exception();
         }
         lock.lock();
-        if (failure) {
+        if (thrown) {
+          if (!failure) failure = thrown;
           stop = true;
-          break;
         }
       }
     }

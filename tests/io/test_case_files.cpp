@@ -193,6 +193,8 @@ TEST(ThesisCases, VariantsDifferFromTheBaselineOnlyWhereTheThesisSays) {
 TEST(CaseFilesInTree, EveryFileLoadsAndItsResolvedTextReadsBack) {
   std::set<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(kCases)) {
+    // reference.toml is the thesis's published numbers (io/reference.hpp), not a case.
+    if (entry.path().filename() == "reference.toml") continue;
     if (entry.is_regular_file() && entry.path().extension() == ".toml") files.insert(entry.path());
   }
   ASSERT_GE(files.size(), 13u);

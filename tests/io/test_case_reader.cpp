@@ -113,7 +113,7 @@ TEST(CaseReader, ReadsEveryTableIntoTheSpecs) {
   EXPECT_EQ(c.catenary.droppers[0].placement.span_offsets, (std::vector<double>{10, 25.5, 40}));
   EXPECT_TRUE(c.catenary.point_masses.empty());
   EXPECT_EQ(c.catenary.modal.sine_terms, 12);
-  EXPECT_EQ(c.catenary.modal.num_modes, 20);  // default kept inside a written table
+  EXPECT_EQ(c.catenary.modal.num_modes, ModalSpec{}.num_modes);  // default kept inside a written table
 
   ASSERT_EQ(c.pantographs.size(), 1u);
   const PantographSpec& p = c.pantographs[0];

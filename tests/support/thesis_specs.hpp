@@ -15,6 +15,7 @@ inline CatenarySpec single_wire(double tension, double density, double bending, 
   c.wires = {{"wire", tension, density, bending}};
   c.modal.sine_terms = sine_terms;
   c.modal.num_modes = 0;
+  c.modal.cutoff_frequency = 0.0;  // every physical mode, whatever the library default
   c.modal.damping_ratio = 0.0;
   return c;
 }
@@ -37,6 +38,10 @@ inline CatenarySpec thesis_baseline() {
   d.stiffness = 43.775e6;
   d.placement.per_span = 6;
   c.droppers = {d};
+  // The thesis's discretisation, stated (the ModalSpec defaults are for new cases).
+  c.modal.sine_terms = 20;
+  c.modal.num_modes = 20;
+  c.modal.cutoff_frequency = 0.0;
   return c;
 }
 

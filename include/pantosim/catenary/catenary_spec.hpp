@@ -70,9 +70,11 @@ struct PointMassSpec {
 
 /// How the Fourier-Lagrange modal model is discretised and which modes are kept.
 struct ModalSpec {
-  int sine_terms = 20;                ///< M, sine terms per wire, 1..400 (thesis: 20)
-  int num_modes = 20;                 ///< modes kept, lowest first; 0 = every physical mode
-  double cutoff_frequency = 0.0;      ///< Hz; > 0 keeps only physical modes below it
+  // Defaults for new cases from the convergence study (docs/validation/thesis.md): the
+  // thesis's M = 20, 20 modes is far from converged; thesis cases state M = 20 and 20 modes.
+  int sine_terms = 160;               ///< M, sine terms per wire, 1..400 (thesis: 20)
+  int num_modes = 0;                  ///< modes kept, lowest first; 0 = every physical mode
+  double cutoff_frequency = 20.0;     ///< Hz; > 0 keeps only physical modes below it
   double damping_ratio = 0.02;        ///< zeta of every kept mode, in [0, 1)
 };
 

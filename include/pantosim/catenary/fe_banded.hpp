@@ -2,7 +2,7 @@
 /// \file
 /// Symmetric banded matrices and their LDL^T factorisation, for the finite-element catenary.
 /// The degrees of freedom of the FE model are numbered by position along the line, so its
-/// matrices are banded with a half-bandwidth of a few entries (7 for two wires); a dedicated
+/// matrices are banded with a half-bandwidth of a few entries (5 for two wires); a dedicated
 /// band solver is several times faster per step than a general sparse one (docs/fe-model.md).
 
 #include <cstddef>
@@ -35,6 +35,7 @@ class BandedMatrix {
   const std::vector<double>& lower_entries() const { return lower_; }
 
  private:
+  friend class BandedTwoSidedLdlt;
   int n_ = 0;
   int b_ = 0;
   std::vector<double> diag_;          ///< n
@@ -62,6 +63,7 @@ class BandedRows {
 class BandedLdlt {
  public:
   /// Factorise; returns false (and leaves the object unusable) if a pivot is not positive.
+  /// Allocates only the first time (or when the size grows).
   bool factor(const BandedMatrix& a);
   bool ok() const { return ok_; }
   int size() const { return n_; }
@@ -78,11 +80,44 @@ class BandedLdlt {
                    double* out, double* work, int& first, int& last) const;
 
  private:
+  friend class BandedTwoSidedLdlt;
   int n_ = 0;
   int b_ = 0;
   bool ok_ = false;
   std::vector<double> inv_diag_;      ///< 1 / D
   std::vector<double> lower_;         ///< unit lower factor L, rows as in BandedMatrix
+  std::vector<double> pivot_;         ///< D (scratch of factor(), kept to avoid allocation)
+  std::vector<double> row_work_;      ///< b + 1, scratch of factor()
+};
+
+/// Two-sided ("twisted") LDL^T of the same kind of matrix, for a faster full solve: the upper
+/// half is factorised from the top, the lower half from the bottom (reversed order), and the b
+/// unknowns in the middle, which separate them, by a small dense Cholesky of their Schur
+/// complement. Forward and backward substitution then run as two independent recurrences,
+/// interleaved, which halves the latency chain of the single-sided solve (the band solve is
+/// latency-bound, not bandwidth-bound, at b of a few). Same arithmetic cost as BandedLdlt;
+/// results agree with it to round-off. Falls back to BandedLdlt for small n or large b.
+class BandedTwoSidedLdlt {
+ public:
+  /// Factorise; returns false if the matrix is not positive definite. Allocates only the
+  /// first time (or when the size grows).
+  bool factor(const BandedMatrix& a);
+  bool ok() const { return ok_; }
+  int size() const { return n_; }
+  /// x <- A^{-1} x, x of length n. Does not allocate.
+  void solve(double* x) const;
+
+ private:
+  int n_ = 0;
+  int b_ = 0;
+  int split_ = 0;                     ///< k: rows [0, k) top, [k, k + b) middle, [k + b, n) bottom
+  bool two_sided_ = false;            ///< false: `top_` holds the whole matrix
+  bool ok_ = false;
+  BandedMatrix top_matrix_;           ///< rows [0, k + b), natural order
+  BandedMatrix bottom_matrix_;        ///< rows [k, n), reversed order
+  BandedLdlt top_;                    ///< of top_matrix_ (its last b rows give the coupling)
+  BandedLdlt bottom_;                 ///< of bottom_matrix_
+  std::vector<double> middle_;        ///< b x b, Cholesky factor of the middle Schur complement
 };
 
 }  // namespace pantosim

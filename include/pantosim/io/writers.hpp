@@ -7,7 +7,9 @@
 /// Numbers are written as the shortest text that reads back to the same double, so outputs are
 /// bit-for-bit reproducible. CSV fields holding commas, quotes or line breaks are quoted (RFC 4180).
 
+#include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,9 +37,39 @@ struct OutputFile {
   std::string content;                ///< the whole text
 };
 
-/// Create `dir` (and its parents) if needed, then write each file atomically, in order.
-/// Callers put the file that marks a complete result (summary.json) last.
+/// Create `dir` (and its parents) if needed, then write the set of files so that a reader never
+/// mistakes a mixed or partial set for a whole one: the last file is the set's completion
+/// marker (summary.json for a run, sweep.json for a sweep). It is removed first, then every
+/// other file is written atomically, in order, and the marker last. A directory holding the
+/// marker therefore holds a complete set from one call; one without it is incomplete
+/// (docs/robustness.md).
 void write_output_files(const std::filesystem::path& dir, const std::vector<OutputFile>& files);
+
+/// Remove the temporary files that a killed write_file_atomic() left in `dir` (hidden files
+/// named ".NAME.PID.N.tmp"). Only for directories that one process owns (DIR/points of a sweep).
+void remove_temporary_files(const std::filesystem::path& dir);
+
+// ---- sweep points (pantosim sweep --out DIR [--resume]) -------------------------------------
+
+/// A fingerprint of the case a point runs: 16 hex digits of the 64-bit FNV-1a hash of its
+/// resolved TOML text (includes, pantograph files and overrides applied), so that a point
+/// stored for another case is never mixed into a resumed sweep.
+std::string case_fingerprint(std::string_view resolved_toml);
+
+/// File name of grid point `index` inside DIR/points: "NNNN.json" (at least 4 digits).
+std::string sweep_point_file_name(std::size_t index);
+
+/// One finished sweep point as JSON text: {"index", "fingerprint", "overrides": ["KEY=VALUE",
+/// ...], "error": text or null, "statistics": [contact of each pantograph, as summary_json]}.
+/// Doubles are written so that they read back bit for bit.
+std::string sweep_point_json(std::size_t index, std::string_view fingerprint,
+                             const SweepPoint& point);
+
+/// The point a sweep_point_json() text holds, or std::nullopt when the text is not a whole
+/// point file or was written for another grid index, fingerprint or overrides.
+std::optional<SweepPoint> read_sweep_point_json(std::string_view text, std::size_t index,
+                                                std::string_view fingerprint,
+                                                const std::vector<Override>& overrides);
 
 // ---- CSV -----------------------------------------------------------------------------------
 

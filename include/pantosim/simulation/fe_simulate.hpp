@@ -90,6 +90,11 @@ struct FeSimulationData {
   long step_index = 0;                ///< steps taken
   Eigen::VectorXd u, v, a;            ///< m, m/s, m/s^2: deviations from statics
   Eigen::VectorXd internal;           ///< N, C v + f_int(u) at the current time (HHT)
+  // K0 up and K0 vp at the next step's predictors, kept by the Newmark recursion itself (K0 a1
+  // follows from the solved equation), so that no product with K0 is needed per step; made
+  // exact again from u, v, a every kStiffnessResync steps, and at step 0 (tests may set the
+  // state after preparation).
+  Eigen::VectorXd stiffness_up, stiffness_vp;
   Eigen::VectorXd up, vp, rhs_base, rhs, a0, scratch, work;  ///< step buffers
   std::vector<Eigen::VectorXd> response;  ///< per pantograph, S^{-1} n_p (local)
   std::vector<int> response_first, response_last;  ///< its written range

@@ -2,7 +2,9 @@
 /// \file
 /// Parameter sweeps: a grid over any case keys, run in parallel, results in grid order.
 
+#include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,11 +31,29 @@ struct SweepPoint {
   std::string error;                  ///< message of the InputError/SimulationError, or empty
 };
 
-/// The full grid (first Vary slowest), each point run with `threads` workers (0 = all cores).
-/// Points are independent; results are in grid order and do not depend on `threads`.
-/// `progress` is called with (points done, points total) from the calling thread's view.
+/// The overrides of every grid point, first Vary slowest (odometer order: the last key turns
+/// fastest): the points sweep() runs, in its order. Throws InputError for a Vary without values,
+/// a key given twice or a grid of more than 100000 points.
+std::vector<std::vector<Override>> sweep_grid(const std::vector<Vary>& vary);
+
+/// Recording and resuming a sweep (pantosim sweep --out DIR --resume, docs/robustness.md).
+struct SweepResume {
+  /// Results already known, by grid index (empty, or one entry per grid point): a point with a
+  /// value is not run and is returned as given (its overrides replaced by the grid's).
+  std::vector<std::optional<SweepPoint>> known;
+  /// Called once for each point that ran, as soon as it has finished, with its grid index.
+  /// Calls come from worker threads but never two at once. An exception thrown here stops the
+  /// sweep (running points finish, no new one starts) and sweep() rethrows it.
+  std::function<void(std::size_t, const SweepPoint&)> finished;
+};
+
+/// The full grid (sweep_grid()), each point run with `threads` workers (0 = all cores).
+/// Points are independent; results are in grid order and do not depend on `threads`, nor on
+/// which points came from `resume.known`. `progress` is called with (points done, points total)
+/// from the calling thread, known points counting as done.
 std::vector<SweepPoint> sweep(const CaseSource& source, const std::vector<Vary>& vary,
                               int threads = 0,
-                              const std::function<void(int, int)>& progress = {});
+                              const std::function<void(int, int)>& progress = {},
+                              const SweepResume& resume = {});
 
 }  // namespace pantosim

@@ -1,0 +1,96 @@
+// Finite-element catenary benchmarks (bench/README.md, "Finite-element catenary"): the 2015
+// benchmark catenary (cases/standards/benchmark-2015-320.toml) with 5, 10, 20 and 40 spans,
+// element length 0.25 m, dt 0.5 ms, one pantograph at 320 km/h.
+//   BM_FeStep/<spans>: cost of one fe_step() over a whole passage (dropper state changes and
+//     refactorisations included), with the real-time factor dt / (time per step).
+//   BM_FeBenchmark2015Run: the whole 10-span case, build + statics + run.
+// Reproduce: build/<dir>/bench/pantosim_bench --benchmark_filter=Fe
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "pantosim/io/case.hpp"
+#include "pantosim/simulation/fe_simulate.hpp"
+
+namespace pantosim {
+namespace {
+
+Case benchmark_case(int spans) {
+  const std::filesystem::path file =
+      std::filesystem::path(PANTOSIM_SOURCE_DIR) / "cases" / "standards" / "benchmark-2015-320.toml";
+  const double length = 55.0 * spans;
+  return read_case(file, {{"catenary.spans.count", std::to_string(spans)},
+                          {"run.end_m", fmt::format("{}", length)},
+                          {"run.window", fmt::format("{{ x_min_m = 0, x_max_m = {} }}", length)}});
+}
+
+void BM_FeStep(benchmark::State& state) {
+  const int spans = static_cast<int>(state.range(0));
+  const Case c = benchmark_case(spans);
+  const FeModel model = build_fe_model(c.catenary);
+  const FeStatics statics = solve_fe_statics(model);
+  const auto pantographs = make_pantographs(c.pantographs);
+  FeSimulationData data = prepare_fe_simulation(model, statics, pantographs, c.run);
+  long steps = 0;
+  long factorizations = 0;
+  for (auto _ : state) {
+    if (data.done()) {
+      state.PauseTiming();
+      factorizations += data.statistics.factorizations;
+      data = prepare_fe_simulation(model, statics, pantographs, c.run);
+      state.ResumeTiming();
+    }
+    fe_step(model, pantographs, data);
+    ++steps;
+  }
+  factorizations += data.statistics.factorizations;
+  state.counters["dofs"] = model.num_dofs;
+  // Simulated seconds per wall second.
+  state.counters["real_time_x"] = benchmark::Counter(static_cast<double>(steps) * c.run.time_step,
+                                                     benchmark::Counter::kIsRate);
+  state.counters["refactor_per_1000_steps"] = 1000.0 * static_cast<double>(factorizations) / static_cast<double>(steps);
+}
+BENCHMARK(BM_FeStep)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+
+// The full solve with the step's iteration matrix (10 spans): one-sided (BandedLdlt) against
+// two-sided (BandedTwoSidedLdlt), Arg 1 or 2.
+void BM_FeBandSolve(benchmark::State& state) {
+  const Case c = benchmark_case(10);
+  const FeModel model = build_fe_model(c.catenary);
+  const FeStatics statics = solve_fe_statics(model);
+  const auto pantographs = make_pantographs(c.pantographs);
+  const FeSimulationData data = prepare_fe_simulation(model, statics, pantographs, c.run);
+  BandedTwoSidedLdlt two_sided;
+  two_sided.factor(data.iteration_work);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(model.num_dofs);
+  for (auto _ : state) {
+    if (state.range(0) == 1) {
+      data.factor.solve(x.data());
+    } else {
+      two_sided.solve(x.data());
+    }
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["dofs"] = model.num_dofs;
+  state.counters["bandwidth"] = model.bandwidth;
+}
+BENCHMARK(BM_FeBandSolve)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+void BM_FeBenchmark2015Run(benchmark::State& state) {
+  const Case c = benchmark_case(10);
+  double simulated = 0.0;
+  for (auto _ : state) {
+    const FeModel model = build_fe_model(c.catenary);
+    const FeStatics statics = solve_fe_statics(model);
+    const SimulationResult r = fe_simulate(model, statics, make_pantographs(c.pantographs), c.run);
+    simulated += r.duration;
+    benchmark::DoNotOptimize(r.pantographs.front().contact_force.back());
+  }
+  state.counters["real_time_x"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FeBenchmark2015Run)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+}  // namespace
+}  // namespace pantosim

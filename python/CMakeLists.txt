@@ -1,0 +1,112 @@
+# The Python package `pantosim`: the pybind11 extension pantosim._pantosim plus the pure-Python
+# modules (plotting, reports, executor sweeps). Built when pybind11 and NumPy are found for the
+# interpreter given by -DPython3_EXECUTABLE (Debian: /usr/bin/python3), off otherwise.
+#
+# Build tree: ${CMAKE_BINARY_DIR}/python/pantosim/ holds the extension and a copy of the
+# package, so `PYTHONPATH=${CMAKE_BINARY_DIR}/python python3 -c "import pantosim"` works.
+# Install: <prefix>/${PANTOSIM_PYTHON_INSTALL_DIR}/pantosim (docs/python.md).
+
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+set(pybind11_FOUND "not looked for")
+if(Python3_FOUND AND Python3_NumPy_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(NOT Python3_FOUND OR NOT Python3_NumPy_FOUND OR NOT TARGET pybind11::module)
+  message(STATUS "pantosim: Python module OFF: needs a Python 3 interpreter with its "
+                 "development files and NumPy (found: interpreter ${Python3_EXECUTABLE}, "
+                 "NumPy ${Python3_NumPy_FOUND}) and pybind11 (found: ${pybind11_FOUND}); "
+                 "on Debian: apt-get install pybind11-dev python3-numpy and configure with "
+                 "-DPython3_EXECUTABLE=/usr/bin/python3")
+  set(PANTOSIM_PYTHON_EXECUTABLE "" CACHE INTERNAL "interpreter of the pantosim Python package (empty: not built)")
+  return()
+endif()
+message(STATUS "pantosim: Python module ON for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, "
+               "NumPy ${Python3_NumPy_VERSION}, pybind11 ${pybind11_VERSION})")
+
+set(PANTOSIM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/pantosim)
+
+# For the command line (`pantosim plot DIR` runs `<interpreter> -m pantosim.plot DIR` with the
+# package on PYTHONPATH): the interpreter and the build-tree package root.
+set(PANTOSIM_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL
+    "interpreter of the pantosim Python package (empty: not built)")
+set(PANTOSIM_PYTHON_BUILD_PATH ${CMAKE_BINARY_DIR}/python CACHE INTERNAL
+    "PYTHONPATH entry of the build-tree pantosim package")
+
+pybind11_add_module(_pantosim MODULE
+  src/module.cpp
+  src/spec_binding.cpp
+  src/bind_specs.cpp
+  src/bind_catenary.cpp
+  src/bind_simulation.cpp
+  src/bind_study.cpp)
+target_link_libraries(_pantosim PRIVATE pantosim pantosim_warnings)
+set_target_properties(_pantosim PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PANTOSIM_PYTHON_PACKAGE_DIR})
+
+# The pure-Python part, copied next to the extension on every build (edits show up after
+# `cmake --build`).
+file(GLOB PANTOSIM_PYTHON_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/pantosim/*.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/pantosim/*.pyi
+  ${CMAKE_CURRENT_SOURCE_DIR}/pantosim/py.typed)
+set(PANTOSIM_PYTHON_COPIES)
+foreach(source ${PANTOSIM_PYTHON_SOURCES})
+  get_filename_component(name ${source} NAME)
+  add_custom_command(OUTPUT ${PANTOSIM_PYTHON_PACKAGE_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${PANTOSIM_PYTHON_PACKAGE_DIR}/${name}
+    DEPENDS ${source}
+    COMMENT "Copying python/pantosim/${name}")
+  list(APPEND PANTOSIM_PYTHON_COPIES ${PANTOSIM_PYTHON_PACKAGE_DIR}/${name})
+endforeach()
+add_custom_target(pantosim_python ALL DEPENDS ${PANTOSIM_PYTHON_COPIES})
+add_dependencies(_pantosim pantosim_python)
+
+# Install under the prefix at the interpreter's own relative site directory: the tail
+# lib/pythonX.Y/{site,dist}-packages of its default platlib (Debian: lib/python3.11/dist-packages,
+# which the interpreter searches under /usr/local; FindPython's Python3_SITEARCH gives Debian's
+# system directory lib/python3/dist-packages instead, which it searches only under /usr).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE platlib OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(platlib MATCHES "(lib[^/]*/python[0-9.]+/(site|dist)-packages)$")
+  set(default_dir ${CMAKE_MATCH_1})
+else()
+  set(default_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
+endif()
+set(PANTOSIM_PYTHON_INSTALL_DIR ${default_dir} CACHE STRING
+    "Directory, relative to CMAKE_INSTALL_PREFIX, that receives the pantosim Python package")
+install(TARGETS _pantosim LIBRARY DESTINATION ${PANTOSIM_PYTHON_INSTALL_DIR}/pantosim)
+install(FILES ${PANTOSIM_PYTHON_SOURCES} DESTINATION ${PANTOSIM_PYTHON_INSTALL_DIR}/pantosim)
+
+# Tests: pytest on the build-tree package, with the command line for the bit-for-bit checks.
+if(PANTOSIM_BUILD_TESTS)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
+                  RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  if(pytest_missing)
+    message(STATUS "pantosim: python_tests not registered: pytest is missing for "
+                   "${Python3_EXECUTABLE} (Debian: apt-get install python3-pytest)")
+  else()
+    add_test(NAME python_tests
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    set(test_env
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+      "PYTHONDONTWRITEBYTECODE=1"
+      "MPLBACKEND=Agg"
+      "PANTOSIM_CASES_DIR=${PROJECT_SOURCE_DIR}/cases")
+    if(TARGET pantosim_cli)
+      list(APPEND test_env "PANTOSIM_CLI=$<TARGET_FILE:pantosim_cli>")
+    endif()
+    if(PANTOSIM_SANITIZE)
+      # An extension built with ASan loads into the (uninstrumented) interpreter only with the
+      # sanitizer runtimes preloaded; the interpreter's own allocations are not ours to report.
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                      OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      list(APPEND test_env "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}"
+                           "ASAN_OPTIONS=detect_leaks=0")
+    endif()
+    set_tests_properties(python_tests PROPERTIES ENVIRONMENT "${test_env}" TIMEOUT 300
+                         LABELS python)
+  endif()
+endif()

@@ -1,0 +1,149 @@
+"""pantosim: dynamic interaction of railway pantographs and overhead contact lines.
+
+The library's data flow, one free function per arrow, names as in C++::
+
+    case = pantosim.read_case("cases/thesis/proto1-200.toml")     # or default_case()
+    model = pantosim.build_catenary(case.catenary)                  # CatenaryModel
+    modes = pantosim.compute_modes(model)                           # ModalBasis
+    pantographs = pantosim.make_pantographs(case.pantographs)
+    result = pantosim.simulate(model, modes, pantographs, case.run) # SimulationResult
+    stats = pantosim.contact_statistics(result.pantographs[0], case.run.window)
+
+or all at once: ``pantosim.run_case(case)`` -> CaseResult. Parameter studies:
+``pantosim.sweep(case_file, vary={"run.speed_kmh": [150, 175, 200]}, executor=None)``.
+Figures and reports: ``pantosim.plot`` (``python3 -m pantosim.plot RESULTS_DIR``).
+
+Units are SI inside (m, kg, N, s, rad/s); case-file keys carry their unit (speed_kmh in km/h).
+Bad input raises pantosim.InputError (a ValueError) with the library's message and its
+key, value, valid, file and line; a run that leaves the physical domain raises
+pantosim.SimulationError (a RuntimeError). See docs/python.md.
+"""
+
+from __future__ import annotations
+
+import os as _os
+from typing import Any as _Any
+
+from . import _pantosim
+from ._pantosim import (  # noqa: F401  (re-exported API)
+    Case,
+    CaseResult,
+    CaseSource,
+    CatenaryModel,
+    CatenarySpec,
+    ContactStatistics,
+    DropperSpec,
+    FeSpec,
+    FourierLagrangeMatrices,
+    InputError,
+    LossOfContactEvent,
+    ModalBasis,
+    ModalSpec,
+    MovingPantograph,
+    OutputFile,
+    Override,
+    Pantograph,
+    PantographHistory,
+    PantographSpec,
+    PantographStageSpec,
+    Placement,
+    PointMass,
+    PointMassSpec,
+    PointSpring,
+    RunConfig,
+    SimulationData,
+    SimulationError,
+    SimulationResult,
+    SourceLocation,
+    SpanSpec,
+    StatisticsWindow,
+    StepCheck,
+    SupportSpec,
+    SweepPoint,
+    Vary,
+    WireSnapshot,
+    WireSpec,
+    assemble_fourier_lagrange,
+    bare_wire_frequency_hz,
+    build_catenary,
+    builtin_case_files,
+    check_case,
+    check_step,
+    compute_modes,
+    contact_statistics,
+    default_case,
+    format_value,
+    history_csv,
+    kRk4StabilityLimit,
+    load_case,
+    make_pantograph,
+    make_pantographs,
+    mode_shapes_csv,
+    modes_csv,
+    modes_json,
+    parse_case,
+    parse_override,
+    parse_vary,
+    place_points,
+    prepare_simulation,
+    read_case,
+    run_case,
+    run_output_files,
+    simulate,
+    snapshots_csv,
+    step,
+    summary_json,
+    sweep_csv,
+    sweep_json,
+    sweep_output_files,
+    thesis_prototype_1,
+    thesis_prototype_2,
+    toml_value,
+    write_file_atomic,
+    write_output_files,
+)
+from .study import SweepResult, run_point, sweep  # noqa: F401
+
+__version__ = "0.1.0"
+
+
+def write_run_outputs(out_dir: str | _os.PathLike[str], case: Case, result: CaseResult) -> None:
+    """Write the files of ``pantosim run --out DIR`` for a run made in Python.
+
+    ``history.csv``, ``snapshots.csv``, ``modes.csv``, ``modes-shapes.csv``, ``case.toml`` and
+    ``summary.json`` (last), with the library's own writers, so that the directory is the same
+    as the command line writes and ``python3 -m pantosim.plot`` reads it.
+    """
+    write_output_files(_os.fspath(out_dir), run_output_files(case, result))
+
+
+def _history_to_dataframe(self: PantographHistory) -> _Any:
+    """The history as a pandas DataFrame, columns as in history.csv.
+
+    t_s (s), x_m (m), contact_force_n (N), wire_height_m (m), one ``<body>_m`` column per body
+    (m, base to head) and in_contact (bool). Needs pandas.
+    """
+    try:
+        import pandas as pd
+    except ImportError as e:  # pragma: no cover - pandas is optional
+        raise ImportError("PantographHistory.to_dataframe() needs pandas") from e
+    columns: dict[str, _Any] = {
+        "t_s": self.time,
+        "x_m": self.position,
+        "contact_force_n": self.contact_force,
+        "wire_height_m": self.wire_height,
+    }
+    bodies = self.body_displacement
+    for i, name in enumerate(self.body_names):
+        columns[f"{name}_m"] = bodies[i]
+    columns["in_contact"] = self.in_contact
+    return pd.DataFrame(columns)
+
+
+PantographHistory.to_dataframe = _history_to_dataframe  # type: ignore[attr-defined]
+
+__all__ = [
+    name
+    for name, value in globals().items()
+    if not name.startswith("_") and name != "annotations" and not isinstance(value, type(_os))
+]

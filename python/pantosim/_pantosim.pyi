@@ -1,0 +1,726 @@
+"""Type stubs of pantosim._pantosim, the C++ library's bindings (python/src/*.cpp).
+
+Names match the C++ API one to one. Units are SI (m, kg, N, s, rad/s) unless a name says
+otherwise; case-file keys (from_dict/to_dict) carry their unit as in case files.
+"""
+
+import os
+from collections.abc import Callable, Iterable, Iterator, Mapping, MutableSequence, Sequence
+from typing import Any, overload
+
+import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+BoolArray = npt.NDArray[np.bool_]
+PathLike = str | os.PathLike[str]
+OverridesLike = (
+    None | str | Mapping[str, Any] | Iterable["Override | str | tuple[str, Any]"]
+)
+"""None, {key: value}, one "KEY=VALUE" text, or a list of Override, "KEY=VALUE" texts and
+(key, value) pairs; non-string values are written as TOML (toml_value)."""
+
+kRk4StabilityLimit: float
+_binding_drift: list[str]
+
+# ---- errors ---------------------------------------------------------------------------------------
+
+class InputError(ValueError):
+    """A bad input; str() is the library's message "file:line: key = value: valid"."""
+
+    key: str
+    value: str
+    valid: str
+    file: str
+    line: int
+
+class SimulationError(RuntimeError):
+    """The simulation left the physical domain (non-finite state)."""
+
+def format_value(value: float) -> str: ...
+
+# ---- specs (case-file tables) ---------------------------------------------------------------------
+
+class Placement:
+    """Where a family of point elements (supports, droppers, point masses) sits along the line; exactly one of the four ways is used."""
+
+    span_boundaries: bool
+    """true: one at each interior span boundary. Case-file key: at_span_boundaries."""
+    per_span: int
+    """number per span, uniformly spaced: offset (i+1/2) span/n. Case-file key: per_span."""
+    span_offsets: list[float]
+    """offsets from the start of every span, m. Case-file key: span_offsets_m."""
+    positions: list[float]
+    """absolute positions from x = 0, m. Case-file key: positions_m."""
+    def __init__(self, *, span_boundaries: bool = ..., per_span: int = ..., span_offsets: list[float] = ..., positions: list[float] = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> Placement: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class WireSpec:
+    """One wire, pinned at x = 0 and x = L, constant tension, uniform density (thesis A.2)."""
+
+    name: str
+    """unique wire name. Case-file key: name."""
+    tension: float
+    """tension, N. Case-file key: tension_n."""
+    linear_density: float
+    """mass per length, kg/m. Case-file key: linear_density_kg_m."""
+    bending_stiffness: float
+    """bending stiffness EI, N m^2. Case-file key: bending_stiffness_n_m2."""
+    start: float
+    """FE: position of the wire's first (anchored) end, m; nan = 0. Case-file key: start_m."""
+    end: float
+    """FE: position of the wire's last (anchored) end, m; nan = line end. Case-file key: end_m."""
+    height: float
+    """FE: design height of the wire's ends and supports, m. Case-file key: height_m."""
+    contact: bool
+    """FE: pantographs also touch this wire (tension sections). Case-file key: contact."""
+    def __init__(self, *, name: str = ..., tension: float = ..., linear_density: float = ..., bending_stiffness: float = ..., start: float = ..., end: float = ..., height: float = ..., contact: bool = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> WireSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class SupportSpec:
+    """Springs from a wire to ground (towers, registration arms): thesis S_j, eq. A.42. Default placement: the interior span boundaries."""
+
+    wire: str
+    """name of the wire held. Case-file key: wire."""
+    stiffness: float
+    """stiffness of each support, N/m. Case-file key: stiffness_n_m."""
+    placement: Placement
+    """Written in this table of the case file with the keys at_span_boundaries, per_span, span_offsets_m, positions_m."""
+    def __init__(self, *, wire: str = ..., stiffness: float = ..., placement: Placement = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> SupportSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class DropperSpec:
+    """Springs between two wires (droppers): thesis K_j, eq. A.40."""
+
+    upper_wire: str
+    """name of the wire at the dropper's top. Case-file key: upper_wire."""
+    lower_wire: str
+    """name of the wire at the dropper's bottom. Case-file key: lower_wire."""
+    stiffness: float
+    """stiffness of each dropper, N/m. Case-file key: stiffness_n_m."""
+    placement: Placement
+    """Written in this table of the case file with the keys at_span_boundaries, per_span, span_offsets_m, positions_m."""
+    slack: bool
+    """FE: true = tension only, slack in compression. Case-file key: slack."""
+    compression_stiffness: float
+    """FE: stiffness while slack, N/m. Case-file key: compression_stiffness_n_m."""
+    axial_stiffness: float
+    """FE: EA, N; stiffness = EA / found length. Case-file key: axial_stiffness_n."""
+    linear_density: float
+    """FE: dropper mass per length, kg/m. Case-file key: linear_density_kg_m."""
+    def __init__(self, *, upper_wire: str = ..., lower_wire: str = ..., stiffness: float = ..., placement: Placement = ..., slack: bool = ..., compression_stiffness: float = ..., axial_stiffness: float = ..., linear_density: float = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> DropperSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class PointMassSpec:
+    """Point masses on a wire (clamps, steady arms)."""
+
+    wire: str
+    """name of the wire carrying the masses. Case-file key: wire."""
+    mass: float
+    """mass of each point, kg. Case-file key: mass_kg."""
+    placement: Placement
+    """Written in this table of the case file with the keys at_span_boundaries, per_span, span_offsets_m, positions_m."""
+    def __init__(self, *, wire: str = ..., mass: float = ..., placement: Placement = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> PointMassSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class ModalSpec:
+    """How the Fourier-Lagrange modal model is discretised and which modes are kept."""
+
+    sine_terms: int
+    """sine terms per wire (thesis: 20). Case-file key: sine_terms."""
+    num_modes: int
+    """modes kept, lowest first; 0 = all physical modes. Case-file key: num_modes."""
+    cutoff_frequency: float
+    """keep physical modes below this frequency, Hz; 0 = no cut-off. Case-file key: cutoff_hz."""
+    damping_ratio: float
+    """modal damping ratio of every kept mode. Case-file key: damping_ratio."""
+    def __init__(self, *, sine_terms: int = ..., num_modes: int = ..., cutoff_frequency: float = ..., damping_ratio: float = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> ModalSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class FeSpec:
+    """How the finite-element model is meshed, loaded and integrated (method "fe", docs/fe-model.md)."""
+
+    element_length: float
+    """longest beam element, m. Case-file key: element_length_m."""
+    mass_matrix: str
+    """"lumped" or "consistent". Case-file key: mass_matrix."""
+    integrator: str
+    """"hht" or "newmark". Case-file key: integrator."""
+    alpha: float
+    """HHT alpha in [-1/3, 0]. Case-file key: alpha."""
+    rayleigh_mass: float
+    """Rayleigh damping C = a M + b K: a, 1/s. Case-file key: rayleigh_alpha_1_s."""
+    rayleigh_stiffness: float
+    """Rayleigh damping C = a M + b K: b, s. Case-file key: rayleigh_beta_s."""
+    gravity: float
+    """gravity, m/s^2. Case-file key: gravity_m_s2."""
+    presag: float
+    """contact-wire pre-sag at mid-span, m. Case-file key: presag_m."""
+    max_iterations: int
+    """dropper-state and contact iterations per step. Case-file key: max_iterations."""
+    def __init__(self, *, element_length: float = ..., mass_matrix: str = ..., integrator: str = ..., alpha: float = ..., rayleigh_mass: float = ..., rayleigh_stiffness: float = ..., gravity: float = ..., presag: float = ..., max_iterations: int = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> FeSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class SpanSpec:
+    """The spans from x = 0: either count x length, or a list of lengths."""
+
+    count: int
+    """number of equal spans (with length_m). Case-file key: count."""
+    length: float
+    """length of each equal span, m. Case-file key: length_m."""
+    lengths: list[float]
+    """span lengths one by one from x = 0, m. Case-file key: lengths_m."""
+    def __init__(self, *, count: int = ..., length: float = ..., lengths: list[float] = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> SpanSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class CatenarySpec:
+    """The editable description of an overhead line ([catenary] of a case file); build_catenary() checks and compiles it."""
+
+    name: str
+    """free text shown in reports. Case-file key: name."""
+    method: str
+    """discretisation: "modal" or "fe". Case-file key: method."""
+    spans: SpanSpec
+    """Case-file table [spans]."""
+    wires: WireSpecList
+    """Case-file array of tables [[wires]]; edits act in place."""
+    contact_wire: str
+    """wire the pantographs touch (default: the last wire). Case-file key: contact_wire."""
+    supports: SupportSpecList
+    """Case-file array of tables [[supports]]; edits act in place."""
+    droppers: DropperSpecList
+    """Case-file array of tables [[droppers]]; edits act in place."""
+    point_masses: PointMassSpecList
+    """Case-file array of tables [[point_masses]]; edits act in place."""
+    modal: ModalSpec
+    """Case-file table [modal]."""
+    fe: FeSpec
+    """Case-file table [fe]."""
+    def __init__(self, *, name: str = ..., method: str = ..., spans: SpanSpec = ..., wires: WireSpecList = ..., contact_wire: str = ..., supports: SupportSpecList = ..., droppers: DropperSpecList = ..., point_masses: PointMassSpecList = ..., modal: ModalSpec = ..., fe: FeSpec = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> CatenarySpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class PantographStageSpec:
+    """One mass of the pantograph chain and the link to the stage below (the base for the first stage); relative travel is y_this - y_below."""
+
+    name: str
+    """stage name. Case-file key: name."""
+    mass: float
+    """mass, kg. Case-file key: mass_kg."""
+    stiffness: float
+    """spring to the stage below, N/m. Case-file key: stiffness_n_m."""
+    damping: float
+    """damper to the stage below, N s/m. Case-file key: damping_n_s_m."""
+    one_way_damping: float
+    """extra damping while moving down relative to the stage below, N s/m. Case-file key: one_way_damping_n_s_m."""
+    stop_min: float
+    """lowest travel relative to the stage below, m. Case-file key: stop_min_m."""
+    stop_max: float
+    """highest travel relative to the stage below, m. Case-file key: stop_max_m."""
+    def __init__(self, *, name: str = ..., mass: float = ..., stiffness: float = ..., damping: float = ..., one_way_damping: float = ..., stop_min: float = ..., stop_max: float = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> PantographStageSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class PantographSpec:
+    """A lumped-mass pantograph: stages from the base to the head, contact strip, static uplift and its place behind the leading position."""
+
+    name: str
+    """free text shown in reports. Case-file key: name."""
+    stages: PantographStageSpecList
+    """Case-file array of tables [[stages]]; edits act in place."""
+    static_uplift: float
+    """static uplift force F0, N. Case-file key: static_uplift_n."""
+    contact_stiffness: float
+    """contact strip stiffness K_s, N/m. Case-file key: contact_stiffness_n_m."""
+    stop_stiffness: float
+    """penalty stiffness of the stops, N/m. Case-file key: stop_stiffness_n_m."""
+    offset: float
+    """distance behind the leading pantograph position, m. Case-file key: offset_m."""
+    def __init__(self, *, name: str = ..., stages: PantographStageSpecList = ..., static_uplift: float = ..., contact_stiffness: float = ..., stop_stiffness: float = ..., offset: float = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> PantographSpec: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class StatisticsWindow:
+    """Part of the run over which contact statistics are taken: by position (x_min, x_max) or by time (t_min, t_max), not both; unset (NaN) bounds mean the whole run."""
+
+    x_min: float
+    """window start, pantograph position, m. Case-file key: x_min_m."""
+    x_max: float
+    """window end, pantograph position, m. Case-file key: x_max_m."""
+    t_min: float
+    """window start, time, s. Case-file key: t_min_s."""
+    t_max: float
+    """window end, time, s. Case-file key: t_max_s."""
+    def __init__(self, *, x_min: float = ..., x_max: float = ..., t_min: float = ..., t_max: float = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> StatisticsWindow: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class RunConfig:
+    """How a coupled run is made ([run] of a case file): speed, travel, step, output, snapshots and the statistics window."""
+
+    speed: float
+    """train speed, km/h. Case-file key: speed_kmh. This attribute is SI: the case-file value times 0.277778."""
+    start_position: float
+    """leading pantograph position at t = 0, m. Case-file key: start_m."""
+    end_position: float
+    """leading pantograph position at the end, m. Case-file key: end_m."""
+    time_step: float
+    """fixed integration step, s. Case-file key: time_step_s."""
+    output_interval: float
+    """history sampling interval, s (0 = every step). Case-file key: output_interval_s."""
+    snapshot_times: list[float]
+    """times of wire-shape snapshots, s. Case-file key: snapshot_times_s."""
+    snapshot_interval: float
+    """snapshot every interval, s (0 = none). Case-file key: snapshot_interval_s."""
+    snapshot_points: int
+    """samples along the line per snapshot. Case-file key: snapshot_points."""
+    window: StatisticsWindow
+    """Case-file table [window]."""
+    def __init__(self, *, speed: float = ..., start_position: float = ..., end_position: float = ..., time_step: float = ..., output_interval: float = ..., snapshot_times: list[float] = ..., snapshot_interval: float = ..., snapshot_points: int = ..., window: StatisticsWindow = ...) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any], key: str = "") -> RunConfig: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def fields() -> list[dict[str, Any]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class WireSpecList(MutableSequence[WireSpec]):
+    """A list of WireSpec; edits act in place; a Python list or tuple converts to it."""
+    def __init__(self, items: Iterable[WireSpec] = ...) -> None: ...
+    @overload
+    def __getitem__(self, i: int) -> WireSpec: ...
+    @overload
+    def __getitem__(self, i: slice) -> WireSpecList: ...
+    def __getitem__(self, i: Any) -> Any: ...
+    def __setitem__(self, i: Any, value: Any) -> None: ...
+    def __delitem__(self, i: Any) -> None: ...
+    def __len__(self) -> int: ...
+    def insert(self, i: int, value: WireSpec) -> None: ...
+
+class SupportSpecList(MutableSequence[SupportSpec]):
+    """A list of SupportSpec; edits act in place; a Python list or tuple converts to it."""
+    def __init__(self, items: Iterable[SupportSpec] = ...) -> None: ...
+    @overload
+    def __getitem__(self, i: int) -> SupportSpec: ...
+    @overload
+    def __getitem__(self, i: slice) -> SupportSpecList: ...
+    def __getitem__(self, i: Any) -> Any: ...
+    def __setitem__(self, i: Any, value: Any) -> None: ...
+    def __delitem__(self, i: Any) -> None: ...
+    def __len__(self) -> int: ...
+    def insert(self, i: int, value: SupportSpec) -> None: ...
+
+class DropperSpecList(MutableSequence[DropperSpec]):
+    """A list of DropperSpec; edits act in place; a Python list or tuple converts to it."""
+    def __init__(self, items: Iterable[DropperSpec] = ...) -> None: ...
+    @overload
+    def __getitem__(self, i: int) -> DropperSpec: ...
+    @overload
+    def __getitem__(self, i: slice) -> DropperSpecList: ...
+    def __getitem__(self, i: Any) -> Any: ...
+    def __setitem__(self, i: Any, value: Any) -> None: ...
+    def __delitem__(self, i: Any) -> None: ...
+    def __len__(self) -> int: ...
+    def insert(self, i: int, value: DropperSpec) -> None: ...
+
+class PointMassSpecList(MutableSequence[PointMassSpec]):
+    """A list of PointMassSpec; edits act in place; a Python list or tuple converts to it."""
+    def __init__(self, items: Iterable[PointMassSpec] = ...) -> None: ...
+    @overload
+    def __getitem__(self, i: int) -> PointMassSpec: ...
+    @overload
+    def __getitem__(self, i: slice) -> PointMassSpecList: ...
+    def __getitem__(self, i: Any) -> Any: ...
+    def __setitem__(self, i: Any, value: Any) -> None: ...
+    def __delitem__(self, i: Any) -> None: ...
+    def __len__(self) -> int: ...
+    def insert(self, i: int, value: PointMassSpec) -> None: ...
+
+class PantographStageSpecList(MutableSequence[PantographStageSpec]):
+    """A list of PantographStageSpec; edits act in place; a Python list or tuple converts to it."""
+    def __init__(self, items: Iterable[PantographStageSpec] = ...) -> None: ...
+    @overload
+    def __getitem__(self, i: int) -> PantographStageSpec: ...
+    @overload
+    def __getitem__(self, i: slice) -> PantographStageSpecList: ...
+    def __getitem__(self, i: Any) -> Any: ...
+    def __setitem__(self, i: Any, value: Any) -> None: ...
+    def __delitem__(self, i: Any) -> None: ...
+    def __len__(self) -> int: ...
+    def insert(self, i: int, value: PantographStageSpec) -> None: ...
+
+class PantographSpecList(MutableSequence[PantographSpec]):
+    """A list of PantographSpec; edits act in place; a Python list or tuple converts to it."""
+    def __init__(self, items: Iterable[PantographSpec] = ...) -> None: ...
+    @overload
+    def __getitem__(self, i: int) -> PantographSpec: ...
+    @overload
+    def __getitem__(self, i: slice) -> PantographSpecList: ...
+    def __getitem__(self, i: Any) -> Any: ...
+    def __setitem__(self, i: Any, value: Any) -> None: ...
+    def __delitem__(self, i: Any) -> None: ...
+    def __len__(self) -> int: ...
+    def insert(self, i: int, value: PantographSpec) -> None: ...
+
+def thesis_prototype_1() -> PantographSpec: ...
+def thesis_prototype_2() -> PantographSpec: ...
+
+# ---- case files ---------------------------------------------------------------------------------
+
+class SourceLocation:
+    file: str
+    line: int
+
+class Override:
+    key: str
+    value: str
+    def __init__(self, key: str, value: Any) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+def parse_override(text: str) -> Override: ...
+def toml_value(value: Any) -> str: ...
+
+class Case:
+    source: str
+    catenary: CatenarySpec
+    pantographs: PantographSpecList
+    run: RunConfig
+    locations: dict[str, SourceLocation]
+    resolved_toml: str
+    def __init__(
+        self,
+        catenary: CatenarySpec = ...,
+        pantographs: PantographSpecList | Sequence[PantographSpec] = ...,
+        run: RunConfig = ...,
+        source: str = "<python>",
+    ) -> None: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any]) -> Case: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class CaseSource:
+    file: os.PathLike[str]
+    overrides: list[Override]
+    def __init__(self, file: PathLike | None = None, overrides: OverridesLike = None) -> None: ...
+
+def read_case(file: PathLike, overrides: OverridesLike = None) -> Case: ...
+def parse_case(
+    text: str, source_name: str = "<text>", base_dir: PathLike = ".", overrides: OverridesLike = None
+) -> Case: ...
+def default_case(overrides: OverridesLike = None) -> Case: ...
+def load_case(source: CaseSource, extra: OverridesLike = None) -> Case: ...
+def builtin_case_files() -> list[tuple[str, str]]: ...
+
+# ---- catenary -------------------------------------------------------------------------------------
+
+class PointSpring:
+    wire_a: int
+    wire_b: int
+    position: float
+    stiffness: float
+
+class PointMass:
+    wire: int
+    position: float
+    mass: float
+
+class CatenaryModel:
+    name: str
+    length: float
+    span_boundaries: list[float]
+    wires: WireSpecList
+    contact_wire: int
+    supports: list[PointSpring]
+    droppers: list[PointSpring]
+    point_masses: list[PointMass]
+    modal: ModalSpec
+    def num_wires(self) -> int: ...
+    def num_spans(self) -> int: ...
+    def wire_index(self, name: str) -> int: ...
+    def contact_wave_speed(self) -> float: ...
+
+def build_catenary(spec: CatenarySpec) -> CatenaryModel: ...
+def place_points(placement: Placement, span_boundaries: Sequence[float], key: str) -> list[float]: ...
+
+class FourierLagrangeMatrices:
+    sine_terms: int
+    mass: FloatArray
+    stiffness: FloatArray
+
+def assemble_fourier_lagrange(model: CatenaryModel, sine_terms: int) -> FourierLagrangeMatrices: ...
+
+class ModalBasis:
+    length: float
+    num_wires: int
+    sine_terms: int
+    contact_wire: int
+    omega: FloatArray
+    """rad/s, (N,)"""
+    modal_mass: FloatArray
+    """kg, (N,)"""
+    damping_ratio: FloatArray
+    coefficients: FloatArray
+    """(W M, N)"""
+    num_candidates: int
+    num_physical: int
+    spurious_threshold: float
+    """Hz"""
+    frequencies_hz: FloatArray
+    """Hz, (N,)"""
+    def num_modes(self) -> int: ...
+    def frequency_hz(self, i: int) -> float: ...
+    def shape(self, mode: int, wire: int, x: float | npt.ArrayLike) -> FloatArray: ...
+    def shape_positions(self) -> FloatArray: ...
+    def shapes(self, x: npt.ArrayLike | None = None) -> FloatArray:
+        """(N, W, len(x))"""
+    def wire_coefficients(self, wire: int) -> FloatArray: ...
+
+@overload
+def compute_modes(model: CatenaryModel) -> ModalBasis: ...
+@overload
+def compute_modes(model: CatenaryModel, modal: ModalSpec) -> ModalBasis: ...
+def bare_wire_frequency_hz(wire: WireSpec, length: float, m: int) -> float: ...
+
+# ---- pantographs and simulation ---------------------------------------------------------------
+
+class Pantograph:
+    def num_states(self) -> int: ...
+    def num_bodies(self) -> int: ...
+    def body_name(self, i: int) -> str: ...
+    def static_uplift(self) -> float: ...
+    def max_rate(self) -> float: ...
+    def contact_stiffness(self) -> float: ...
+    def head_mass(self) -> float: ...
+
+def make_pantograph(spec: PantographSpec, key: str = "pantographs[0]") -> Pantograph: ...
+
+class MovingPantograph:
+    dynamics: Pantograph
+    name: str
+    offset: float
+
+class MovingPantographList(Sequence[MovingPantograph]):
+    def __getitem__(self, i: Any) -> Any: ...
+    def __len__(self) -> int: ...
+
+def make_pantographs(specs: PantographSpecList | Sequence[PantographSpec]) -> MovingPantographList: ...
+
+class StepCheck:
+    max_rate: float
+    max_stable_step: float
+
+def check_step(modes: ModalBasis, pantographs: MovingPantographList) -> StepCheck: ...
+
+class PantographHistory:
+    name: str
+    static_uplift: float
+    body_names: list[str]
+    time: FloatArray
+    position: FloatArray
+    contact_force: FloatArray
+    wire_height: FloatArray
+    body_displacement: FloatArray
+    """m, (num_bodies, num_samples)"""
+    in_contact: BoolArray
+    def num_samples(self) -> int: ...
+    def to_dataframe(self) -> Any:
+        """pandas.DataFrame with the columns of history.csv (added by the pantosim package)."""
+
+class PantographHistoryList(Sequence[PantographHistory]):
+    def __getitem__(self, i: Any) -> Any: ...
+    def __len__(self) -> int: ...
+
+class WireSnapshot:
+    time: float
+    pantograph_positions: FloatArray
+    wire_displacement: FloatArray
+    """m, (num_wires, num_points)"""
+
+class WireSnapshotList(Sequence[WireSnapshot]):
+    def __getitem__(self, i: Any) -> Any: ...
+    def __len__(self) -> int: ...
+
+class SimulationResult:
+    pantographs: PantographHistoryList
+    snapshot_positions: FloatArray
+    wire_names: list[str]
+    snapshots: WireSnapshotList
+    time_step: float
+    num_steps: int
+    duration: float
+
+class SimulationData:
+    num_steps: int
+    step_index: int
+    time_step: float
+    contact_force: FloatArray
+    wire_height: FloatArray
+    state: FloatArray
+    result: SimulationResult
+    def time(self) -> float: ...
+    def done(self) -> bool: ...
+
+def prepare_simulation(
+    model: CatenaryModel, modes: ModalBasis, pantographs: MovingPantographList, run: RunConfig
+) -> SimulationData: ...
+def step(modes: ModalBasis, pantographs: MovingPantographList, data: SimulationData) -> None: ...
+def simulate(
+    model: CatenaryModel,
+    modes: ModalBasis,
+    pantographs: MovingPantographList | PantographSpecList | Sequence[PantographSpec] | PantographSpec,
+    run: RunConfig,
+    progress: Callable[[float], Any] | None = None,
+) -> SimulationResult: ...
+
+# ---- statistics -----------------------------------------------------------------------------------
+
+class LossOfContactEvent:
+    start_time_s: float
+    start_position_m: float
+    duration_s: float
+    def to_dict(self) -> dict[str, float]: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any]) -> LossOfContactEvent: ...
+
+class ContactStatistics:
+    """Named as the "contact" object of the JSON of `pantosim run`; to_dict() equals it."""
+
+    max_n: float
+    min_n: float
+    mean_n: float
+    std_n: float
+    percent_variation: float
+    t_max_s: float
+    t_min_s: float
+    x_max_m: float
+    x_min_m: float
+    loss_of_contact: bool
+    loss_fraction: float
+    loss_events: list[LossOfContactEvent]
+    window_start_s: float
+    window_end_s: float
+    num_samples: int
+    static_uplift_n: float
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any]) -> ContactStatistics: ...
+    def __eq__(self, other: object) -> bool: ...
+
+def contact_statistics(history: PantographHistory, window: StatisticsWindow) -> ContactStatistics: ...
+
+# ---- study ----------------------------------------------------------------------------------------
+
+class CaseResult:
+    model: CatenaryModel
+    modes: ModalBasis
+    simulation: SimulationResult
+    statistics: list[ContactStatistics]
+
+def check_case(case: Case) -> None: ...
+def run_case(case: Case, progress: Callable[[float], Any] | None = None) -> CaseResult: ...
+
+class Vary:
+    key: str
+    values: list[str]
+    def __init__(self, key: str, values: Iterable[Any]) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+def parse_vary(text: str) -> Vary: ...
+
+class SweepPoint:
+    overrides: list[Override]
+    statistics: list[ContactStatistics]
+    error: str
+    def __init__(
+        self,
+        overrides: Sequence[Override] = ...,
+        statistics: Sequence[ContactStatistics] = ...,
+        error: str = "",
+    ) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+def sweep(
+    source: CaseSource,
+    vary: Sequence[Vary],
+    threads: int = 0,
+    progress: Callable[[int, int], Any] | None = None,
+) -> list[SweepPoint]: ...
+
+# ---- report texts and files -------------------------------------------------------------------
+
+class OutputFile:
+    name: str
+    content: str
+    def __init__(self, name: str, content: str) -> None: ...
+
+def write_file_atomic(path: PathLike, content: str) -> None: ...
+def write_output_files(dir: PathLike, files: Sequence[OutputFile]) -> None: ...
+def run_output_files(case: Case, result: CaseResult) -> list[OutputFile]: ...
+def sweep_output_files(
+    source: CaseSource, vary: Sequence[Vary], points: Sequence[SweepPoint]
+) -> list[OutputFile]: ...
+def history_csv(result: SimulationResult) -> str: ...
+def snapshots_csv(result: SimulationResult) -> str: ...
+def modes_csv(modes: ModalBasis) -> str: ...
+def mode_shapes_csv(model: CatenaryModel, modes: ModalBasis) -> str: ...
+def sweep_csv(vary: Sequence[Vary], points: Sequence[SweepPoint]) -> str: ...
+def summary_json(case: Case, result: CaseResult) -> str: ...
+def modes_json(modes: ModalBasis, refinements: Sequence[ModalBasis] = ...) -> str: ...
+def sweep_json(source: CaseSource, vary: Sequence[Vary], points: Sequence[SweepPoint]) -> str: ...

@@ -1,0 +1,183 @@
+/// \file
+/// The compiled catenary and its modes.
+
+#include "bindings.hpp"
+
+namespace pantosim::python {
+
+namespace {
+
+void check_index(int i, int size, const char* what) {
+  if (i < 0 || i >= size) {
+    throw py::index_error(std::string(what) + " " + std::to_string(i) + " is out of range [0, " +
+                          std::to_string(size) + ")");
+  }
+}
+
+/// The sample points of mode shapes: 16 per half-wave of the highest sine term, ends included
+/// (the points of modes-shapes.csv).
+py::array_t<double> shape_positions(const ModalBasis& b) {
+  const int intervals = 16 * b.sine_terms;
+  py::array_t<double> x(intervals + 1);
+  auto out = x.mutable_unchecked<1>();
+  for (int k = 0; k <= intervals; ++k) out(k) = b.length * k / intervals;
+  return x;
+}
+
+}  // namespace
+
+void bind_catenary(py::module_& m) {
+  py::class_<PointSpring>(m, "PointSpring", "A linear spring at one point: wire to wire, or wire to ground.")
+      .def_readonly("wire_a", &PointSpring::wire_a, "index of the first (upper) wire")
+      .def_readonly("wire_b", &PointSpring::wire_b, "index of the second (lower) wire; -1 = ground")
+      .def_readonly("position", &PointSpring::position, "m, along the line")
+      .def_readonly("stiffness", &PointSpring::stiffness, "N/m");
+  py::class_<PointMass>(m, "PointMass", "A point mass fixed to one wire.")
+      .def_readonly("wire", &PointMass::wire, "index of the wire")
+      .def_readonly("position", &PointMass::position, "m")
+      .def_readonly("mass", &PointMass::mass, "kg");
+
+  py::class_<CatenaryModel>(m, "CatenaryModel",
+                            "The checked, compiled, read-only line made by build_catenary(). "
+                            "Wires are pinned at x = 0 and x = length.")
+      .def_readonly("name", &CatenaryModel::name, "free text from the spec")
+      .def_readonly("length", &CatenaryModel::length, "m, L = sum of the spans")
+      .def_readonly("span_boundaries", &CatenaryModel::span_boundaries,
+                    "m, num_spans + 1 values from 0 to L")
+      .def_readonly("wires", &CatenaryModel::wires, "the wires, top first")
+      .def_readonly("contact_wire", &CatenaryModel::contact_wire,
+                    "index of the wire the pantographs touch")
+      .def_readonly("supports", &CatenaryModel::supports, "wire-to-ground springs, by position")
+      .def_readonly("droppers", &CatenaryModel::droppers, "wire-to-wire springs, by position")
+      .def_readonly("point_masses", &CatenaryModel::point_masses, "by position")
+      .def_readonly("modal", &CatenaryModel::modal, "discretisation and kept modes")
+      .def("num_wires", &CatenaryModel::num_wires)
+      .def("num_spans", &CatenaryModel::num_spans)
+      .def("wire_index", &CatenaryModel::wire_index, py::arg("name"),
+           "Index of the wire called `name`, or -1.")
+      .def("contact_wave_speed", &CatenaryModel::contact_wave_speed,
+           "m/s, wave speed sqrt(T / rho) of the contact wire.")
+      .def("__repr__", [](const CatenaryModel& c) {
+        return "<pantosim.CatenaryModel " + std::string(py::repr(py::str(c.name))) + ": " +
+               std::to_string(c.length) + " m, " + std::to_string(c.num_spans()) + " spans, " +
+               std::to_string(c.num_wires()) + " wires>";
+      });
+  m.def("build_catenary", &build_catenary, py::arg("spec"),
+        "Check a CatenarySpec and compile it. Raises InputError naming the case key (e.g. "
+        "\"catenary.wires[1].tension_n\") for every invalid value.");
+  m.def("place_points", &place_points, py::arg("placement"), py::arg("span_boundaries"),
+        py::arg("key"),
+        "Positions (m, sorted) that a placement gives on a line with these span boundaries; "
+        "`key` names the placement in errors.");
+
+  py::class_<FourierLagrangeMatrices>(m, "FourierLagrangeMatrices",
+                                      "Mass and stiffness matrices in sine-amplitude "
+                                      "coordinates; wire w, term m (1-based) is index "
+                                      "w * sine_terms + (m - 1).")
+      .def_readonly("sine_terms", &FourierLagrangeMatrices::sine_terms, "M")
+      .def_readonly("mass", &FourierLagrangeMatrices::mass, "kg, (W M) x (W M), symmetric positive definite")
+      .def_readonly("stiffness", &FourierLagrangeMatrices::stiffness,
+                    "N/m, (W M) x (W M), symmetric positive semi-definite");
+  m.def("assemble_fourier_lagrange", &assemble_fourier_lagrange, py::arg("model"),
+        py::arg("sine_terms"), "Assemble M and K (thesis A.15, A.44).");
+
+  py::class_<ModalBasis>(m, "ModalBasis",
+                         "The kept natural modes of a catenary. Shapes are scaled so that their "
+                         "largest displacement over all wires is 1; modal masses refer to that "
+                         "scaling. Arrays are read-only views.")
+      .def_readonly("length", &ModalBasis::length, "m, L")
+      .def_readonly("num_wires", &ModalBasis::num_wires, "W")
+      .def_readonly("sine_terms", &ModalBasis::sine_terms, "M")
+      .def_readonly("contact_wire", &ModalBasis::contact_wire, "wire touched by the pantographs")
+      .def_readonly("omega", &ModalBasis::omega,
+                    "rad/s, (N,) natural circular frequencies, ascending")
+      .def_readonly("modal_mass", &ModalBasis::modal_mass, "kg, (N,), phi_i^T M phi_i")
+      .def_readonly("damping_ratio", &ModalBasis::damping_ratio, "(N,), zeta of each mode")
+      .def_readonly("coefficients", &ModalBasis::coefficients,
+                    "(W M, N); column i = sine amplitudes of mode i")
+      .def_readonly("num_candidates", &ModalBasis::num_candidates, "W M, eigenpairs of the full problem")
+      .def_readonly("num_physical", &ModalBasis::num_physical,
+                    "candidates below the spurious-mode threshold")
+      .def_readonly("spurious_threshold", &ModalBasis::spurious_threshold,
+                    "Hz; candidates above are discarded (docs/model.md)")
+      .def("num_modes", &ModalBasis::num_modes, "N, modes kept")
+      .def(
+          "frequency_hz",
+          [](const ModalBasis& b, int i) {
+            check_index(i, b.num_modes(), "mode");
+            return b.frequency_hz(i);
+          },
+          py::arg("i"), "Hz, natural frequency of mode i (0-based).")
+      .def_property_readonly(
+          "frequencies_hz",
+          [](const ModalBasis& b) {
+            py::array_t<double> f(b.num_modes());
+            auto out = f.mutable_unchecked<1>();
+            for (int i = 0; i < b.num_modes(); ++i) out(i) = b.frequency_hz(i);
+            return f;
+          },
+          "Hz, (N,): frequency_hz(i) of every kept mode.")
+      .def(
+          "shape",
+          [](const ModalBasis& b, int mode, int wire, const py::array_t<double, py::array::forcecast>& x) {
+            check_index(mode, b.num_modes(), "mode");
+            check_index(wire, b.num_wires, "wire");
+            py::array_t<double> y(x.request().shape);
+            const double* in = x.data();
+            double* out = y.mutable_data();
+            for (py::ssize_t k = 0; k < x.size(); ++k) out[k] = b.shape(mode, wire, in[k]);
+            return y;
+          },
+          py::arg("mode"), py::arg("wire"), py::arg("x"),
+          "Displacement of mode `mode` on wire `wire` at x (m; a number or an array); 0 "
+          "outside [0, L].")
+      .def("shape_positions", &shape_positions,
+           "m, the default sample points of shapes(): 16 per half-wave of the highest sine "
+           "term, ends included (as modes-shapes.csv).")
+      .def(
+          "shapes",
+          [](const ModalBasis& b, const py::object& x_arg) {
+            const py::array_t<double, py::array::forcecast> x =
+                x_arg.is_none() ? shape_positions(b)
+                                : py::array_t<double, py::array::forcecast>::ensure(x_arg);
+            if (!x || x.ndim() != 1) throw py::value_error("x must be a 1-D array of positions (m)");
+            const auto n = x.shape(0);
+            py::array_t<double> y({static_cast<py::ssize_t>(b.num_modes()),
+                                   static_cast<py::ssize_t>(b.num_wires), n});
+            auto out = y.mutable_unchecked<3>();
+            const double* in = x.data();
+            for (int i = 0; i < b.num_modes(); ++i) {
+              for (int w = 0; w < b.num_wires; ++w) {
+                for (py::ssize_t k = 0; k < n; ++k) out(i, w, k) = b.shape(i, w, in[k]);
+              }
+            }
+            return y;
+          },
+          py::arg("x") = py::none(),
+          "Sampled shapes of every kept mode on every wire: array (N, W, len(x)); x (m) "
+          "defaults to shape_positions().")
+      .def(
+          "wire_coefficients",
+          [](const ModalBasis& b, int wire) -> Eigen::MatrixXd {
+            check_index(wire, b.num_wires, "wire");
+            return b.wire_coefficients(wire);
+          },
+          py::arg("wire"), "Sine coefficients of the mode shapes on one wire: (M, N).")
+      .def("__repr__", [](const ModalBasis& b) {
+        return "<pantosim.ModalBasis " + std::to_string(b.num_modes()) + " modes, M = " +
+               std::to_string(b.sine_terms) + ">";
+      });
+  m.def("compute_modes", py::overload_cast<const CatenaryModel&>(&compute_modes), py::arg("model"),
+        "Solve K phi = omega^2 M phi and keep the physical modes the model's modal spec asks "
+        "for. Raises InputError (\"catenary.modal.num_modes\") when fewer exist.",
+        py::call_guard<py::gil_scoped_release>());
+  m.def("compute_modes",
+        py::overload_cast<const CatenaryModel&, const ModalSpec&>(&compute_modes),
+        py::arg("model"), py::arg("modal"), "Same, with another ModalSpec.",
+        py::call_guard<py::gil_scoped_release>());
+  m.def("bare_wire_frequency_hz", &bare_wire_frequency_hz, py::arg("wire"), py::arg("length"),
+        py::arg("m"),
+        "Hz, frequency of sine term m on one wire alone: (m / 2L) sqrt(T/rho + EI (m pi / L)^2 / rho).");
+}
+
+}  // namespace pantosim::python
