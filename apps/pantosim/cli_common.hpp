@@ -58,4 +58,14 @@ std::function<int()> add_assess_command(CLI::App& app);
 /// pantosim study (study.cpp): adds its subcommand to `app` and returns how to run it.
 std::function<int()> add_study_command(CLI::App& app);
 
+/// pantosim plot RESULTS_DIR (study.cpp): figures and index.html by the Python plot module.
+std::function<int()> add_plot_command(CLI::App& app);
+
+/// Run `<python> ARGS` with the pantosim Python package on PYTHONPATH (study.cpp); exit 2 with
+/// a clear line when Python, NumPy, matplotlib (if `figures`) or the package are missing.
+int run_python_module(const std::vector<std::string>& args, bool figures);
+
+/// `python -m pantosim.plot RESULTS_DIR [--out OUT_DIR]`: figures for a results folder.
+int plot_results(const std::string& results_dir, const std::string& out_dir);
+
 }  // namespace pantosim::cli

@@ -2,12 +2,14 @@
 /// The pantosim command line: parses arguments, calls the library, prints and writes. No physics
 /// here: every number comes from the library; this file only formats it.
 ///
-///   pantosim run    [CASE] [--set K=V]... [--json] [--out DIR] [--quiet]
+///   pantosim run    [CASE] [--set K=V]... [--json] [--out DIR [--plot]] [--quiet]
 ///   pantosim modes  CASE   [--set K=V]... [--json] [--shapes FILE.csv] [--convergence]
 ///   pantosim sweep  [CASE] --vary K=...  [--vary ...] [-j N] [--set K=V]... [--out DIR]
 ///                          [--resume] [--json] [--quiet]
 ///   pantosim check  CASE   [--set K=V]...
 ///   pantosim assess CASE   [--set K=V]... [--json] [options]   (assess.cpp, docs/statistics.md)
+///   pantosim study  thesis --out DIR [--docs DIR] [--no-figures]   (study.cpp)
+///   pantosim plot   RESULTS_DIR [--out DIR]                        (study.cpp, Python)
 ///
 /// Exit codes: 0 ok; 2 bad input (case errors, command-line errors, missing files, a failed
 /// sweep point); 3 the simulation failed (SimulationError); 1 anything else. Errors print one
@@ -55,6 +57,7 @@ struct RunOptions {
   CaseOptions input;
   bool json = false;
   std::string out_dir;
+  bool plot = false;                  ///< --plot: figures and index.html into out_dir
   bool quiet = false;
 };
 
@@ -248,6 +251,7 @@ void print_summary(const Case& c, const CaseResult& r) {
 }
 
 int command_run(const RunOptions& o) {
+  if (o.plot && o.out_dir.empty()) throw InputError("--plot", "", "needs --out DIR for the figures");
   if (!o.out_dir.empty()) check_output_dir(o.out_dir, "--out");
   const Case c = load_case(case_source(o.input));
   CaseResult result;
@@ -263,6 +267,8 @@ int command_run(const RunOptions& o) {
     print_summary(c, result);
     if (!o.out_dir.empty() && !o.quiet) print_field(0, "results", o.out_dir);
   }
+  // The results are complete on disk; the figures come from the Python plot module.
+  if (o.plot) return plot_results(o.out_dir, "");
   return kExitOk;
 }
 
@@ -545,6 +551,8 @@ int main(int argc, char** argv) {
                       "write history.csv, snapshots.csv, modes.csv, modes-shapes.csv, case.toml, "
                       "summary.json into DIR")
       ->type_name("DIR");
+  run_cmd->add_flag("--plot", run.plot,
+                    "also write figures (PNG + SVG) and index.html into the --out DIR");
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line or notes");
 
   ModesOptions modes;
@@ -586,6 +594,7 @@ int main(int argc, char** argv) {
 
   const std::function<int()> assess = add_assess_command(app);
   const std::function<int()> study = add_study_command(app);
+  const std::function<int()> plot = add_plot_command(app);
 
   try {
     app.parse(argc, argv);
@@ -601,6 +610,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return command_check(check);
     if (app.got_subcommand("assess")) return assess();
     if (app.got_subcommand("study")) return study();
+    if (app.got_subcommand("plot")) return plot();
     return error_exit(kExitInput, "no command given");
   } catch (const InputError& e) {
     return error_exit(kExitInput, e.what());

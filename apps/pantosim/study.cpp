@@ -100,6 +100,45 @@ std::optional<fs::path> python_package_root() {
   return std::nullopt;
 }
 
+/// Run `<python> ARGS` with the pantosim package on PYTHONPATH, after checking that Python,
+/// NumPy, matplotlib (when `figures`) and the package import; exit 2 with a clear line if not.
+int launch_python(const std::vector<std::string>& args, bool figures) {
+  const std::string python = PANTOSIM_STUDY_PYTHON;
+  if (::access(python.c_str(), X_OK) != 0) {
+    return fail(fmt::format("pantosim needs Python 3 at {} (Debian: apt-get install python3)",
+                            python));
+  }
+  const std::optional<fs::path> root = python_package_root();
+  if (!root) {
+    return fail("the pantosim Python package is not built or installed (it needs pybind11 and "
+                "NumPy at configure time: apt-get install pybind11-dev python3-numpy, then "
+                "reconfigure with -DPython3_EXECUTABLE=" + python + ")");
+  }
+  const std::string path = root->string();
+  auto importable = [&](const char* module) {
+    return run_process({python, "-c", fmt::format("import {}", module)}, path, true) == 0;
+  };
+  if (!importable("numpy")) {
+    return fail(fmt::format("pantosim's Python part needs NumPy for {} (Debian: apt-get install python3-numpy)",
+                            python));
+  }
+  if (figures && !importable("matplotlib")) {
+    return fail(fmt::format("figures need matplotlib for {} (Debian: apt-get "
+                            "install python3-matplotlib; or pass --no-figures)",
+                            python));
+  }
+  if (!importable("pantosim")) {
+    return fail(fmt::format("the pantosim Python package at {} does not import with {}", path,
+                            python));
+  }
+
+  std::vector<std::string> argv = {python};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const int code = run_process(argv, path, false);
+  if (code < 0) return fail(fmt::format("could not start {}", python));
+  return code;
+}
+
 int command_study(const StudyOptions& o) {
   if (o.name != "thesis") return fail(fmt::format("unknown study \"{}\": the one study is thesis", o.name));
   std::error_code ec;
@@ -121,47 +160,43 @@ int command_study(const StudyOptions& o) {
                             cases));
   }
 
-  const std::string python = PANTOSIM_STUDY_PYTHON;
-  if (::access(python.c_str(), X_OK) != 0) {
-    return fail(fmt::format("the study needs Python 3 at {} (Debian: apt-get install python3)",
-                            python));
-  }
-  const std::optional<fs::path> root = python_package_root();
-  if (!root) {
-    return fail("the pantosim Python package is not built or installed (it needs pybind11 and "
-                "NumPy at configure time: apt-get install pybind11-dev python3-numpy, then "
-                "reconfigure with -DPython3_EXECUTABLE=" + python + ")");
-  }
-  const std::string path = root->string();
-  auto importable = [&](const char* module) {
-    return run_process({python, "-c", fmt::format("import {}", module)}, path, true) == 0;
-  };
-  if (!importable("numpy")) {
-    return fail(fmt::format("the study needs NumPy for {} (Debian: apt-get install python3-numpy)",
-                            python));
-  }
-  if (!o.no_figures && !importable("matplotlib")) {
-    return fail(fmt::format("the study's figures need matplotlib for {} (Debian: apt-get "
-                            "install python3-matplotlib; or pass --no-figures)",
-                            python));
-  }
-  if (!importable("pantosim")) {
-    return fail(fmt::format("the pantosim Python package at {} does not import with {}", path,
-                            python));
-  }
-
-  std::vector<std::string> argv = {python, "-m", "pantosim.thesis_study", "--out", o.out_dir,
+  std::vector<std::string> args = {"-m", "pantosim.thesis_study", "--out", o.out_dir,
                                    "--cases", cases};
-  if (!o.docs_dir.empty()) argv.insert(argv.end(), {"--docs", o.docs_dir});
-  if (o.no_figures) argv.emplace_back("--no-figures");
-  if (o.jobs > 0) argv.insert(argv.end(), {"--jobs", fmt::format("{}", o.jobs)});
-  if (o.quiet) argv.emplace_back("--quiet");
-  const int code = run_process(argv, path, false);
-  if (code < 0) return fail(fmt::format("could not start {}", python));
-  return code;
+  if (!o.docs_dir.empty()) args.insert(args.end(), {"--docs", o.docs_dir});
+  if (o.no_figures) args.emplace_back("--no-figures");
+  if (o.jobs > 0) args.insert(args.end(), {"--jobs", fmt::format("{}", o.jobs)});
+  if (o.quiet) args.emplace_back("--quiet");
+  return launch_python(args, !o.no_figures);
 }
 
+struct PlotOptions {
+  std::string results_dir;            ///< a `pantosim run --out` or `pantosim sweep --out` folder
+  std::string out_dir;                ///< --out; default: the results folder
+};
+
 }  // namespace
+
+int run_python_module(const std::vector<std::string>& args, bool figures) {
+  return launch_python(args, figures);
+}
+
+int plot_results(const std::string& results_dir, const std::string& out_dir) {
+  std::vector<std::string> args = {"-m", "pantosim.plot", results_dir, "--quiet"};
+  if (!out_dir.empty()) args.insert(args.end(), {"--out", out_dir});
+  return launch_python(args, true);
+}
+
+std::function<int()> add_plot_command(CLI::App& app) {
+  auto options = std::make_shared<PlotOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "figures (PNG + SVG) and index.html for a results folder of run or sweep --out");
+  cmd->add_option("RESULTS_DIR", options->results_dir, "folder written by run --out or sweep --out")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", options->out_dir, "write the figures there (default: RESULTS_DIR)")
+      ->type_name("DIR");
+  return [options] { return plot_results(options->results_dir, options->out_dir); };
+}
 
 std::function<int()> add_study_command(CLI::App& app) {
   auto options = std::make_shared<StudyOptions>();

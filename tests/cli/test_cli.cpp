@@ -479,8 +479,17 @@ TEST_F(Cli, SpeedAboveTheWaveSpeedWarnsButRuns) {
   EXPECT_EQ(below.err, "");
 }
 
+TEST_F(Cli, PlotNeedsAResultsFolder) {
+  // run --plot writes its figures next to the results, so it needs --out; plot needs a folder.
+  const Output no_out = pantosim("run --plot --quiet");
+  EXPECT_EQ(no_out.exit_code, 2);
+  EXPECT_NE(no_out.err.find("--plot"), std::string::npos) << no_out.err;
+  EXPECT_FALSE(std::filesystem::exists("figures"));
+  EXPECT_EQ(pantosim("plot no-such-folder").exit_code, 2);
+}
+
 TEST_F(Cli, HelpExitsZero) {
-  for (const char* args : {"--help", "run --help", "sweep --help"}) {
+  for (const char* args : {"--help", "run --help", "sweep --help", "plot --help", "study --help"}) {
     const Output o = pantosim(args);
     EXPECT_EQ(o.exit_code, 0) << args;
     EXPECT_NE(o.out.find("pantosim"), std::string::npos) << args;
