@@ -174,15 +174,9 @@ void observe(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       const Pantograph& panto = *pantographs[p].dynamics;
       const std::span<const double> state(d.panto_state.data() + d.state_offset[p],
                                           static_cast<size_t>(panto.num_states()));
-      const double force = d.contact_force(static_cast<Eigen::Index>(p));
-      h.time.push_back(t);
-      h.position.push_back(leading - d.offsets(static_cast<Eigen::Index>(p)));
-      h.contact_force.push_back(force);
-      h.wire_height.push_back(d.wire_height(static_cast<Eigen::Index>(p)));
-      h.in_contact.push_back(force > 0.0 ? 1 : 0);
-      for (int b = 0; b < panto.num_bodies(); ++b) {
-        h.body_displacement[static_cast<size_t>(b)].push_back(panto.body_displacement(state, b));
-      }
+      record_sample(h, panto, state, t, leading - d.offsets(static_cast<Eigen::Index>(p)),
+                    d.contact_force(static_cast<Eigen::Index>(p)),
+                    d.wire_height(static_cast<Eigen::Index>(p)));
     }
     for (size_t j = 0; j < d.support_dof.size(); ++j) r.support_uplift[j].push_back(at(d.u, d.support_dof[j]));
   }

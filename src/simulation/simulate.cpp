@@ -83,15 +83,9 @@ void observe(const std::vector<MovingPantograph>& pantographs, SimulationData& d
       const Pantograph& panto = *pantographs[p].dynamics;
       const std::span<const double> state(d.state.data() + d.state_offset[p],
                                           static_cast<size_t>(panto.num_states()));
-      const double force = d.contact_force(static_cast<Eigen::Index>(p));
-      h.time.push_back(t);
-      h.position.push_back(leading - d.offsets(static_cast<Eigen::Index>(p)));
-      h.contact_force.push_back(force);
-      h.wire_height.push_back(d.wire_height(static_cast<Eigen::Index>(p)));
-      h.in_contact.push_back(force > 0.0 ? 1 : 0);
-      for (int b = 0; b < panto.num_bodies(); ++b) {
-        h.body_displacement[static_cast<size_t>(b)].push_back(panto.body_displacement(state, b));
-      }
+      record_sample(h, panto, state, t, leading - d.offsets(static_cast<Eigen::Index>(p)),
+                    d.contact_force(static_cast<Eigen::Index>(p)),
+                    d.wire_height(static_cast<Eigen::Index>(p)));
     }
     for (Eigen::Index j = 0; j < d.support_shapes.rows(); ++j) {
       r.support_uplift[static_cast<size_t>(j)].push_back(d.support_shapes.row(j).dot(d.state.head(d.num_modes)));
@@ -124,6 +118,18 @@ bool all_finite(const Eigen::VectorXd& v) {
 }
 
 }  // namespace
+
+void record_sample(PantographHistory& h, const Pantograph& panto, std::span<const double> state,
+                   double t, double x, double force, double wire_height) {
+  h.time.push_back(t);
+  h.position.push_back(x);
+  h.contact_force.push_back(force);
+  h.wire_height.push_back(wire_height);
+  h.in_contact.push_back(force > 0.0 ? 1 : 0);
+  for (int b = 0; b < panto.num_bodies(); ++b) {
+    h.body_displacement[static_cast<size_t>(b)].push_back(panto.body_displacement(state, b));
+  }
+}
 
 StepCheck check_step(const ModalBasis& modes, const std::vector<MovingPantograph>& pantographs) {
   StepCheck check;

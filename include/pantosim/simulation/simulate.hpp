@@ -96,6 +96,14 @@ SimulationResult simulate(const CatenaryModel& model, const ModalBasis& modes,
                           const std::vector<MovingPantograph>& pantographs, const RunConfig& run,
                           const ProgressCallback& progress = {});
 
+/// Append one sample to a pantograph's history (both the modal and the FE method record
+/// through this): time t (s), contact position x (m), contact force (N), wire height at the
+/// contact (m) and every body's displacement from `state`. Does not allocate when the history
+/// was reserved.
+void record_sample(PantographHistory& history, const Pantograph& pantograph,
+                   std::span<const double> state, double t, double x, double force,
+                   double wire_height);
+
 /// Build the MovingPantograph list from specs (keys "pantographs[i]").
 std::vector<MovingPantograph> make_pantographs(const std::vector<PantographSpec>& specs);
 
