@@ -440,19 +440,7 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
   }
   const size_t num_samples = static_cast<size_t>(d.num_steps / d.output_stride + 1);
   for (int p = 0; p < P; ++p) {
-    const MovingPantograph& mp = pantographs[static_cast<size_t>(p)];
-    PantographHistory h;
-    h.name = mp.name;
-    h.static_uplift = mp.dynamics->static_uplift();
-    for (int b = 0; b < mp.dynamics->num_bodies(); ++b) h.body_names.push_back(mp.dynamics->body_name(b));
-    h.time.reserve(num_samples);
-    h.position.reserve(num_samples);
-    h.contact_force.reserve(num_samples);
-    h.wire_height.reserve(num_samples);
-    h.in_contact.reserve(num_samples);
-    h.body_displacement.assign(static_cast<size_t>(mp.dynamics->num_bodies()), {});
-    for (auto& b : h.body_displacement) b.reserve(num_samples);
-    r.pantographs.push_back(std::move(h));
+    r.pantographs.push_back(make_history(pantographs[static_cast<size_t>(p)], num_samples));
   }
   for (int j = 1; j < cat.num_spans(); ++j) {
     const double x = cat.span_boundaries[static_cast<size_t>(j)];

@@ -119,6 +119,21 @@ bool all_finite(const Eigen::VectorXd& v) {
 
 }  // namespace
 
+PantographHistory make_history(const MovingPantograph& mp, size_t num_samples) {
+  PantographHistory h;
+  h.name = mp.name;
+  h.static_uplift = mp.dynamics->static_uplift();
+  for (int b = 0; b < mp.dynamics->num_bodies(); ++b) h.body_names.push_back(mp.dynamics->body_name(b));
+  h.time.reserve(num_samples);
+  h.position.reserve(num_samples);
+  h.contact_force.reserve(num_samples);
+  h.wire_height.reserve(num_samples);
+  h.in_contact.reserve(num_samples);
+  h.body_displacement.assign(static_cast<size_t>(mp.dynamics->num_bodies()), {});
+  for (auto& b : h.body_displacement) b.reserve(num_samples);
+  return h;
+}
+
 void record_sample(PantographHistory& h, const Pantograph& panto, std::span<const double> state,
                    double t, double x, double force, double wire_height) {
   h.time.push_back(t);
@@ -236,19 +251,7 @@ SimulationData prepare_simulation(const CatenaryModel& model, const ModalBasis& 
   for (const WireSpec& wire : model.wires) r.wire_names.push_back(wire.name);
   const size_t num_samples = static_cast<size_t>(d.num_steps / d.output_stride + 1);
   for (int p = 0; p < P; ++p) {
-    const MovingPantograph& mp = pantographs[static_cast<size_t>(p)];
-    PantographHistory h;
-    h.name = mp.name;
-    h.static_uplift = mp.dynamics->static_uplift();
-    for (int b = 0; b < mp.dynamics->num_bodies(); ++b) h.body_names.push_back(mp.dynamics->body_name(b));
-    h.time.reserve(num_samples);
-    h.position.reserve(num_samples);
-    h.contact_force.reserve(num_samples);
-    h.wire_height.reserve(num_samples);
-    h.in_contact.reserve(num_samples);
-    h.body_displacement.assign(static_cast<size_t>(mp.dynamics->num_bodies()), {});
-    for (auto& b : h.body_displacement) b.reserve(num_samples);
-    r.pantographs.push_back(std::move(h));
+    r.pantographs.push_back(make_history(pantographs[static_cast<size_t>(p)], num_samples));
   }
   // Contact-wire displacement at the interior span boundaries, sampled with the histories.
   const int num_supports = std::max(0, model.num_spans() - 1);

@@ -96,6 +96,10 @@ SimulationResult simulate(const CatenaryModel& model, const ModalBasis& modes,
                           const std::vector<MovingPantograph>& pantographs, const RunConfig& run,
                           const ProgressCallback& progress = {});
 
+/// An empty history for one pantograph with room for `num_samples` samples, so that
+/// record_sample() does not allocate.
+PantographHistory make_history(const MovingPantograph& pantograph, size_t num_samples);
+
 /// Append one sample to a pantograph's history (both the modal and the FE method record
 /// through this): time t (s), contact position x (m), contact force (N), wire height at the
 /// contact (m) and every body's displacement from `state`. Does not allocate when the history
