@@ -2,7 +2,7 @@
 // benchmark catenary (cases/standards/benchmark-2015-320.toml) with 5, 10, 20 and 40 spans,
 // element length 0.25 m, dt 0.5 ms, one pantograph at 320 km/h.
 //   BM_FeStep/<spans>: cost of one fe_step() over a whole passage (dropper state changes and
-//     refactorisations included), with the real-time factor dt / (time per step).
+//     low-rank solver updates included), with the real-time factor dt / (time per step).
 //   BM_FeBenchmark2015Run: the whole 10-span case, build + statics + run.
 // Reproduce: build/<dir>/bench/pantosim_bench --benchmark_filter=Fe
 
@@ -34,49 +34,65 @@ void BM_FeStep(benchmark::State& state) {
   const auto pantographs = make_pantographs(c.pantographs);
   FeSimulationData data = prepare_fe_simulation(model, statics, pantographs, c.run);
   long steps = 0;
-  long factorizations = 0;
+  long updates = 0;
   for (auto _ : state) {
     if (data.done()) {
       state.PauseTiming();
-      factorizations += data.statistics.factorizations;
+      updates += data.statistics.solver_updates;
       data = prepare_fe_simulation(model, statics, pantographs, c.run);
       state.ResumeTiming();
     }
     fe_step(model, pantographs, data);
     ++steps;
   }
-  factorizations += data.statistics.factorizations;
+  updates += data.statistics.solver_updates;
   state.counters["dofs"] = model.num_dofs;
   // Simulated seconds per wall second.
   state.counters["real_time_x"] = benchmark::Counter(static_cast<double>(steps) * c.run.time_step,
                                                      benchmark::Counter::kIsRate);
-  state.counters["refactor_per_1000_steps"] = 1000.0 * static_cast<double>(factorizations) / static_cast<double>(steps);
+  state.counters["updates_per_1000_steps"] = 1000.0 * static_cast<double>(updates) / static_cast<double>(steps);
+  state.SetLabel(simd_variant());
 }
 BENCHMARK(BM_FeStep)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 
-// The full solve with the step's iteration matrix (10 spans): one-sided (BandedLdlt) against
-// two-sided (BandedTwoSidedLdlt), Arg 1 or 2.
+// One full solve with the step's iteration matrix (10 spans): Arg -1 the one-sided BandedLdlt,
+// Arg k the partitioned BandedPartitionedLdlt with SIMD variant k of available_simd_variants()
+// (0 baseline, 1 avx2, 2 avx512; skipped where the processor lacks it).
 void BM_FeBandSolve(benchmark::State& state) {
   const Case c = benchmark_case(10);
   const FeModel model = build_fe_model(c.catenary);
   const FeStatics statics = solve_fe_statics(model);
   const auto pantographs = make_pantographs(c.pantographs);
   const FeSimulationData data = prepare_fe_simulation(model, statics, pantographs, c.run);
-  BandedTwoSidedLdlt two_sided;
-  two_sided.factor(data.iteration_work);
+  const std::vector<std::string> variants = available_simd_variants();
+  const int which = static_cast<int>(state.range(0));
+  if (which >= static_cast<int>(variants.size())) {
+    state.SkipWithError("SIMD variant not supported by this processor");
+    return;
+  }
+  BandedLdlt one_sided;
+  BandedPartitionedLdlt partitioned;
+  if (which < 0) {
+    one_sided.factor(data.iteration_base);
+    state.SetLabel("one-sided");
+  } else {
+    partitioned.factor(data.iteration_base, variants[static_cast<size_t>(which)]);
+    state.SetLabel(fmt::format("partitioned, {}, {} lanes", variants[static_cast<size_t>(which)], partitioned.lanes()));
+    state.counters["spike_rows"] = static_cast<double>(partitioned.spike_rows());
+  }
   Eigen::VectorXd x = Eigen::VectorXd::Ones(model.num_dofs);
   for (auto _ : state) {
-    if (state.range(0) == 1) {
-      data.factor.solve(x.data());
+    if (which < 0) {
+      one_sided.solve(x.data());
     } else {
-      two_sided.solve(x.data());
+      partitioned.solve(x.data());
     }
     benchmark::DoNotOptimize(x.data());
   }
   state.counters["dofs"] = model.num_dofs;
   state.counters["bandwidth"] = model.bandwidth;
 }
-BENCHMARK(BM_FeBandSolve)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FeBandSolve)->Arg(-1)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_FeBenchmark2015Run(benchmark::State& state) {
   const Case c = benchmark_case(10);

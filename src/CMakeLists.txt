@@ -1,5 +1,16 @@
 file(GLOB_RECURSE PANTOSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pantosim ${PANTOSIM_SOURCES})
+
+# The FE step's hot loops (simd/) are compiled once per x86-64 instruction-set level
+# and chosen at run time (docs/fe-model.md, "Speed"); elsewhere only the baseline variant is
+# built and the other two files compile to the baseline code.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_definitions(pantosim PRIVATE PANTOSIM_SIMD_X86)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/simd/kernels_avx2.cpp
+    PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/simd/kernels_avx512.cpp
+    PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
+endif()
 add_library(pantosim::pantosim ALIAS pantosim)
 target_include_directories(pantosim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -1,5 +1,7 @@
 #include "pantosim/catenary/fe_banded.hpp"
 
+#include "../simd/kernels.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -242,227 +244,371 @@ void BandedLdlt::solve_local(const int* rhs_index, const double* rhs_value, int 
   last = end;
 }
 
-// ---- Two-sided factorisation --------------------------------------------------------------
+// ---- Partitioned factorisation ------------------------------------------------------------
+//
+// Rows: interior 0 [start_0, start_0 + count_0), separator 0 (b rows), interior 1, ...,
+// separator P-2, interior P-1. With the separators ordered last, A = [A_I E; E^T A_S] with A_I
+// block diagonal (the interiors do not touch each other), and
+//   y = A_I^{-1} f_I,  (A_S - E^T A_I^{-1} E) x_S = f_S - E^T y,  x_I = y - G x_S,
+// G = A_I^{-1} E the spikes: nonzero only in the two interiors next to each separator, and
+// (for the FE iteration matrices) decaying fast away from it.
 
 namespace {
 
-constexpr int kMaxTwoSidedBand = 16;
+constexpr double kSpikeTolerance = 0x1p-60;  // relative to the spike's peak
 
-// x <- A^{-1} x with the two-sided factor: `lt`, `dt` rows [0, k + b) of the top factor,
-// `lb`, `db` rows [0, n - k) of the bottom factor (local row l is global row n - 1 - l),
-// `mid` the b x b lower Cholesky factor of the middle Schur complement. B > 0 fixes b at
-// compile time. Forward (dot products) and backward (axpys) recurrences of both halves run
-// interleaved; in the forward rows the term in x_{i-1} is added last and alone, so the chain
-// from one row to the next is one multiply and one subtraction.
-template <int B>
-void two_sided_solve(int n, int b_runtime, int k, const double* lt, const double* dt, const double* lb,
-                     const double* db, const double* mid, double* x) {
-  const int b = B > 0 ? B : b_runtime;
-  const int m = n - k - b;  // rows of the bottom half
-  double* xr = x + (n - 1);  // bottom local row l is xr[-l]
-  // Forward, first rows (partial bands).
-  for (int i = 1; i < b; ++i) {
-    const double* rt = lt + static_cast<size_t>(i) * b;
-    const double* rb = lb + static_cast<size_t>(i) * b;
-    double st = 0.0;
-    double sb = 0.0;
-    for (int t = b - i; t < b; ++t) {
-      st += rt[t] * x[i - b + t];
-      sb += rb[t] * xr[-(i - b + t)];
-    }
-    x[i] -= st;
-    xr[-i] -= sb;
+const simd::Kernels& kernels_named(std::string_view name) {
+  const simd::Kernels* all[3];
+  const int count = simd::available_kernels(all, 3);
+  for (int i = 0; i < count; ++i) {
+    if (name == all[i]->name) return *all[i];
   }
-  const int common = std::min(k, m);
-  for (int i = b; i < common; ++i) {
-    const double* rt = lt + static_cast<size_t>(i) * b;
-    const double* rb = lb + static_cast<size_t>(i) * b;
-    const double* xt = x + (i - b);
-    const double* xb = xr - (i - b);
-    double st = 0.0;
-    double sb = 0.0;
-    for (int t = 0; t < b - 1; ++t) {
-      st += rt[t] * xt[t];
-      sb += rb[t] * xb[-t];
-    }
-    x[i] = (x[i] - st) - rt[b - 1] * x[i - 1];
-    xr[-i] = (xr[-i] - sb) - rb[b - 1] * xr[-(i - 1)];
-  }
-  for (int i = std::max(b, common); i < k; ++i) {
-    const double* rt = lt + static_cast<size_t>(i) * b;
-    double st = 0.0;
-    for (int t = 0; t < b - 1; ++t) st += rt[t] * x[i - b + t];
-    x[i] = (x[i] - st) - rt[b - 1] * x[i - 1];
-  }
-  for (int i = std::max(b, common); i < m; ++i) {
-    const double* rb = lb + static_cast<size_t>(i) * b;
-    double sb = 0.0;
-    for (int t = 0; t < b - 1; ++t) sb += rb[t] * xr[-(i - b + t)];
-    xr[-i] = (xr[-i] - sb) - rb[b - 1] * xr[-(i - 1)];
-  }
-  // Middle: y_s = r_s - sum_top L x - sum_bottom L x, then the dense Cholesky solve.
-  double y[kMaxTwoSidedBand];
-  const int nb = n - k;  // rows of the bottom factor
-  for (int s = 0; s < b; ++s) {
-    const int i = k + s;
-    const double* rt = lt + static_cast<size_t>(i) * b;
-    double v = x[i];
-    for (int j = i - b; j < k; ++j) v -= rt[j - i + b] * x[j];
-    const int l = nb - 1 - s;
-    const double* rb = lb + static_cast<size_t>(l) * b;
-    for (int j = l - b; j < m; ++j) v -= rb[j - l + b] * xr[-j];
-    y[s] = v;
-  }
-  for (int s = 0; s < b; ++s) {
-    double v = y[s];
-    for (int t = 0; t < s; ++t) v -= mid[s * b + t] * y[t];
-    y[s] = v / mid[s * b + s];
-  }
-  for (int s = b - 1; s >= 0; --s) {
-    double v = y[s];
-    for (int t = s + 1; t < b; ++t) v -= mid[t * b + s] * y[t];
-    y[s] = v / mid[s * b + s];
-    x[k + s] = y[s];
-  }
-  // Backward: scale by D^{-1}, remove the middle's coupling, then the two axpy recurrences.
-  for (int i = 0; i < k; ++i) x[i] *= dt[i];
-  for (int l = 0; l < m; ++l) xr[-l] *= db[l];
-  for (int s = 0; s < b; ++s) {
-    const int i = k + s;
-    const double* rt = lt + static_cast<size_t>(i) * b;
-    const double xs = y[s];
-    for (int j = i - b; j < k; ++j) x[j] -= rt[j - i + b] * xs;
-    const int l = nb - 1 - s;
-    const double* rb = lb + static_cast<size_t>(l) * b;
-    for (int j = l - b; j < m; ++j) xr[-j] -= rb[j - l + b] * xs;
-  }
-  const auto top_row = [&](int i) {
-    const double* rt = lt + static_cast<size_t>(i) * b;
-    double* xt = x + (i - b);
-    const double xi = x[i];
-    for (int t = std::max(0, b - i); t < b; ++t) xt[t] -= rt[t] * xi;
-  };
-  const auto bottom_row = [&](int l) {
-    const double* rb = lb + static_cast<size_t>(l) * b;
-    double* xb = xr - (l - b);
-    const double xl = xr[-l];
-    for (int t = std::max(0, b - l); t < b; ++t) xb[-t] -= rb[t] * xl;
-  };
-  int i = k - 1;
-  int l = m - 1;
-  for (; i > l; --i) top_row(i);
-  for (; l > i; --l) bottom_row(l);
-  for (; i >= b; --i, --l) {
-    const double* rt = lt + static_cast<size_t>(i) * b;
-    const double* rb = lb + static_cast<size_t>(i) * b;
-    double* xt = x + (i - b);
-    double* xb = xr - (i - b);
-    const double xi = x[i];
-    const double xl = xr[-i];
-    for (int t = 0; t < b; ++t) {
-      xt[t] -= rt[t] * xi;
-      xb[-t] -= rb[t] * xl;
-    }
-  }
-  for (; i >= 1; --i) {
-    top_row(i);
-    bottom_row(i);
-  }
+  return simd::simd_kernels();
 }
 
 }  // namespace
 
-bool BandedTwoSidedLdlt::factor(const BandedMatrix& a) {
+std::string simd_variant() { return simd::simd_kernels().name; }
+
+std::vector<std::string> available_simd_variants() {
+  const simd::Kernels* all[3];
+  const int count = simd::available_kernels(all, 3);
+  std::vector<std::string> names;
+  for (int i = 0; i < count; ++i) names.emplace_back(all[i]->name);
+  return names;
+}
+
+bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view variant) {
+  const simd::Kernels& k = variant.empty() ? simd::simd_kernels() : kernels_named(variant);
+  kernels_ = &k;
   n_ = a.size();
   b_ = a.bandwidth();
+  ok_ = false;
   const int n = n_;
   const int b = b_;
-  ok_ = false;
-  two_sided_ = b >= 1 && b <= kMaxTwoSidedBand && n >= 8 * b + 8;
-  if (!two_sided_) {
-    ok_ = top_.factor(a);
+  const int P = k.lanes;
+  lanes_ = P;
+  // Interior blocks of m rows (the last one shorter, padded to m with identity rows).
+  const int m = b >= 1 ? (n - (P - 1) * b + P - 1) / P : 0;
+  partitioned_ = b >= 1 && P > 1 && m >= 4 * b + P;
+  if (!partitioned_) {
+    ok_ = whole_.factor(a);
     return ok_;
   }
-  const int k = (n - b) / 2;
-  split_ = k;
-  const int nt = k + b;
-  const int nb = n - k;
-  const int m = nb - b;
+  rows_ = m;
+  start_.assign(static_cast<size_t>(P), 0);
+  count_.assign(static_cast<size_t>(P), 0);
+  separator_.assign(static_cast<size_t>(P - 1), 0);
+  for (int j = 0; j < P; ++j) {
+    start_[static_cast<size_t>(j)] = j * (m + b);
+    count_[static_cast<size_t>(j)] = std::min(m, n - j * (m + b));
+    if (j < P - 1) separator_[static_cast<size_t>(j)] = j * (m + b) + m;
+  }
+  const int ns = (P - 1) * b;  // separator unknowns, s = block * b + q
+  const auto sep_row = [&](int s) { return separator_[static_cast<size_t>(s / b)] + s % b; };
+  const size_t uP = static_cast<size_t>(P);
   const size_t ub = static_cast<size_t>(b);
-  // The top rows as they are; the bottom rows reversed (A_rev(l, l - b + p) = A(g, g + b - p)
-  // with g = n - 1 - l, stored in row g + b - p at position p).
-  if (top_matrix_.size() != nt || top_matrix_.bandwidth() != b) top_matrix_ = BandedMatrix(nt, b);
-  if (bottom_matrix_.size() != nb || bottom_matrix_.bandwidth() != b) bottom_matrix_ = BandedMatrix(nb, b);
-  std::copy(a.diag_.begin(), a.diag_.begin() + nt, top_matrix_.diag_.begin());
-  std::copy(a.lower_.begin(), a.lower_.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(nt) * ub),
-            top_matrix_.lower_.begin());
-  for (int l = 0; l < nb; ++l) {
-    const int g = n - 1 - l;
-    bottom_matrix_.diag_[static_cast<size_t>(l)] = a.diag_[static_cast<size_t>(g)];
-    double* row = bottom_matrix_.lower_.data() + static_cast<size_t>(l) * ub;
-    for (int p = 0; p < b; ++p) {
-      row[p] = p >= b - l ? a.lower_[static_cast<size_t>(g + b - p) * ub + static_cast<size_t>(p)] : 0.0;
+  lane_lower_.assign(static_cast<size_t>(m + b) * ub * uP, 0.0);
+  lane_inv_diag_.assign(static_cast<size_t>(m) * uP, 0.0);
+  lane_x_.assign(static_cast<size_t>(m) * uP, 0.0);
+  separator_x_.assign(static_cast<size_t>(ns), 0.0);
+  schur_.assign(static_cast<size_t>(ns) * static_cast<size_t>(ns), 0.0);
+  spike_unknown_.clear();
+  spike_row_.clear();
+  spike_begin_.clear();
+  spike_values_.clear();
+  spike_work_.assign(static_cast<size_t>(m), 0.0);
+  for (int s = 0; s < ns; ++s) {
+    for (int r = 0; r < ns; ++r) {
+      if (s / b == r / b) schur_[static_cast<size_t>(s) * ns + r] = a(sep_row(s), sep_row(r));
     }
   }
-  if (!top_.factor(top_matrix_) || !bottom_.factor(bottom_matrix_)) return false;
-  // Middle Schur complement A_SS - L_ST D_T L_ST^T - L_SB D_B L_SB^T, then its Cholesky.
-  middle_.assign(ub * ub, 0.0);
-  for (int s = 0; s < b; ++s) {
-    for (int r = 0; r <= s; ++r) {
-      double v = a(k + s, k + r);
-      const int is = k + s;
-      const int ir = k + r;
-      for (int j = is - b; j < k; ++j) {
-        if (j < ir - b) continue;
-        v -= top_.lower_[static_cast<size_t>(is) * ub + static_cast<size_t>(j - is + b)] * top_.pivot_[static_cast<size_t>(j)] *
-             top_.lower_[static_cast<size_t>(ir) * ub + static_cast<size_t>(j - ir + b)];
+  for (int j = 0; j < P; ++j) {
+    const int start = start_[static_cast<size_t>(j)];
+    const int count = count_[static_cast<size_t>(j)];
+    block_matrix_ = BandedMatrix(m, b);
+    for (int r = 0; r < m; ++r) {
+      if (r >= count) {
+        block_matrix_.add(r, r, 1.0);
+        continue;
       }
-      const int ls = nb - 1 - s;
-      const int lr = nb - 1 - r;
-      for (int j = std::max(ls, lr) - b; j < m; ++j) {
-        v -= bottom_.lower_[static_cast<size_t>(ls) * ub + static_cast<size_t>(j - ls + b)] *
-             bottom_.pivot_[static_cast<size_t>(j)] *
-             bottom_.lower_[static_cast<size_t>(lr) * ub + static_cast<size_t>(j - lr + b)];
+      block_matrix_.add(r, r, a(start + r, start + r));
+      for (int c = std::max(0, r - b); c < r; ++c) block_matrix_.add(r, c, a(start + r, start + c));
+    }
+    if (!block_factor_.factor(block_matrix_)) return false;
+    for (int r = 0; r < m; ++r) {
+      for (int t = 0; t < b; ++t) {
+        lane_lower_[(static_cast<size_t>(r) * ub + static_cast<size_t>(t)) * uP + static_cast<size_t>(j)] =
+            block_factor_.lower_[static_cast<size_t>(r) * ub + static_cast<size_t>(t)];
       }
-      middle_[static_cast<size_t>(s) * ub + static_cast<size_t>(r)] = v;
+      lane_inv_diag_[static_cast<size_t>(r) * uP + static_cast<size_t>(j)] = block_factor_.inv_diag_[static_cast<size_t>(r)];
+    }
+    // Spikes of the separator unknowns next to this interior: G_s = A_j^{-1} A(I_j, g_s).
+    const int s_lo = j > 0 ? (j - 1) * b : 0;
+    const int s_hi = j < P - 1 ? (j + 1) * b : ns;  // exclusive
+    const auto coupling = [&](int r, int s) {
+      const int i = start + r;
+      const int g = sep_row(s);
+      return std::abs(i - g) <= b ? a(i, g) : 0.0;
+    };
+    for (int s = s_lo; s < s_hi; ++s) {
+      const int g = sep_row(s);
+      std::fill(spike_work_.begin(), spike_work_.end(), 0.0);
+      for (int r = std::max(0, g - b - start); r < std::min(count, g + b + 1 - start); ++r) {
+        spike_work_[static_cast<size_t>(r)] = coupling(r, s);
+      }
+      block_factor_.solve(spike_work_.data());
+      // Schur complement: S(t, s) -= A(I_j, g_t)^T G_s, over the rows where A(I_j, g_t) != 0.
+      for (int t = s_lo; t < s_hi; ++t) {
+        const int gt = sep_row(t);
+        double v = 0.0;
+        for (int r = std::max(0, gt - b - start); r < std::min(count, gt + b + 1 - start); ++r) {
+          v += coupling(r, t) * spike_work_[static_cast<size_t>(r)];
+        }
+        schur_[static_cast<size_t>(t) * ns + s] -= v;
+      }
+      double peak = 0.0;
+      for (int r = 0; r < count; ++r) peak = std::max(peak, std::abs(spike_work_[static_cast<size_t>(r)]));
+      int first = count;
+      int last = -1;
+      for (int r = 0; r < count; ++r) {
+        if (std::abs(spike_work_[static_cast<size_t>(r)]) > kSpikeTolerance * peak) {
+          first = std::min(first, r);
+          last = r;
+        }
+      }
+      if (last < first) continue;
+      spike_unknown_.push_back(s);
+      spike_row_.push_back(start + first);
+      spike_begin_.push_back(static_cast<int>(spike_values_.size()));
+      spike_values_.insert(spike_values_.end(), spike_work_.begin() + first, spike_work_.begin() + last + 1);
     }
   }
-  for (int s = 0; s < b; ++s) {
+  spike_begin_.push_back(static_cast<int>(spike_values_.size()));
+  // Dense Cholesky of the Schur complement (lower triangle, row-major).
+  for (int s = 0; s < ns; ++s) {
     for (int r = 0; r <= s; ++r) {
-      double v = middle_[static_cast<size_t>(s) * ub + static_cast<size_t>(r)];
-      for (int t = 0; t < r; ++t) v -= middle_[static_cast<size_t>(s) * ub + static_cast<size_t>(t)] * middle_[static_cast<size_t>(r) * ub + static_cast<size_t>(t)];
+      double v = schur_[static_cast<size_t>(s) * ns + r];
+      for (int t = 0; t < r; ++t) v -= schur_[static_cast<size_t>(s) * ns + t] * schur_[static_cast<size_t>(r) * ns + t];
       if (r == s) {
         if (!(v > 0.0) || !std::isfinite(v)) return false;
-        middle_[static_cast<size_t>(s) * ub + static_cast<size_t>(s)] = std::sqrt(v);
+        schur_[static_cast<size_t>(s) * ns + s] = std::sqrt(v);
       } else {
-        middle_[static_cast<size_t>(s) * ub + static_cast<size_t>(r)] = v / middle_[static_cast<size_t>(r) * ub + static_cast<size_t>(r)];
+        schur_[static_cast<size_t>(s) * ns + r] = v / schur_[static_cast<size_t>(r) * ns + r];
       }
     }
+  }
+  // Couplings of each separator row to the interior rows within the band.
+  coupling_begin_.assign(1, 0);
+  coupling_row_.clear();
+  coupling_value_.clear();
+  for (int s = 0; s < ns; ++s) {
+    const int g = sep_row(s);
+    const int block = s / b;
+    for (int i = std::max(0, g - b); i <= std::min(n - 1, g + b); ++i) {
+      const bool in_separator = i >= separator_[static_cast<size_t>(block)] && i < separator_[static_cast<size_t>(block)] + b;
+      const double v = a(i, g);
+      if (in_separator || v == 0.0) continue;
+      coupling_row_.push_back(i);
+      coupling_value_.push_back(v);
+    }
+    coupling_begin_.push_back(static_cast<int>(coupling_row_.size()));
   }
   ok_ = true;
   return true;
 }
 
-void BandedTwoSidedLdlt::solve(double* x) const {
-  if (!two_sided_) {
-    top_.solve(x);
+void BandedPartitionedLdlt::solve(double* x) const {
+  if (!partitioned_) {
+    whole_.solve(x);
     return;
   }
-  const double* lt = top_.lower_.data();
-  const double* dt = top_.inv_diag_.data();
-  const double* lb = bottom_.lower_.data();
-  const double* db = bottom_.inv_diag_.data();
-  const double* mid = middle_.data();
-  const int k = split_;
-  switch (b_) {
-    case 4: two_sided_solve<4>(n_, b_, k, lt, dt, lb, db, mid, x); break;
-    case 5: two_sided_solve<5>(n_, b_, k, lt, dt, lb, db, mid, x); break;
-    case 6: two_sided_solve<6>(n_, b_, k, lt, dt, lb, db, mid, x); break;
-    case 7: two_sided_solve<7>(n_, b_, k, lt, dt, lb, db, mid, x); break;
-    case 9: two_sided_solve<9>(n_, b_, k, lt, dt, lb, db, mid, x); break;
-    case 11: two_sided_solve<11>(n_, b_, k, lt, dt, lb, db, mid, x); break;
-    default: two_sided_solve<0>(n_, b_, k, lt, dt, lb, db, mid, x); break;
+  const int P = lanes_;
+  const int m = rows_;
+  const int b = b_;
+  const int ns = (P - 1) * b;
+  double* sx = separator_x_.data();
+  for (int s = 0; s < ns; ++s) sx[s] = x[separator_[static_cast<size_t>(s / b)] + s % b];
+  double* lx = lane_x_.data();
+  const auto* k = static_cast<const simd::Kernels*>(kernels_);
+  const int last = P - 1;
+  const int tail = count_[static_cast<size_t>(last)];  // rows of the last interior; the others have m
+  k->lane_solve(b, m, tail, m + b, lane_lower_.data(), lane_inv_diag_.data(), x, lx);
+  // Separators: (A_S - E^T G) x_S = f_S - E^T y, then x_I = y - G x_S.
+  for (int s = 0; s < ns; ++s) {
+    double v = sx[s];
+    for (int c = coupling_begin_[static_cast<size_t>(s)]; c < coupling_begin_[static_cast<size_t>(s) + 1]; ++c) {
+      v -= coupling_value_[static_cast<size_t>(c)] * x[coupling_row_[static_cast<size_t>(c)]];
+    }
+    sx[s] = v;
   }
+  const double* l = schur_.data();
+  for (int s = 0; s < ns; ++s) {
+    double v = sx[s];
+    for (int t = 0; t < s; ++t) v -= l[static_cast<size_t>(s) * ns + t] * sx[t];
+    sx[s] = v / l[static_cast<size_t>(s) * ns + s];
+  }
+  for (int s = ns - 1; s >= 0; --s) {
+    double v = sx[s];
+    for (int t = s + 1; t < ns; ++t) v -= l[static_cast<size_t>(t) * ns + s] * sx[t];
+    sx[s] = v / l[static_cast<size_t>(s) * ns + s];
+  }
+  for (int s = 0; s < ns; ++s) x[separator_[static_cast<size_t>(s / b)] + s % b] = sx[s];
+  for (size_t k = 0; k + 1 < spike_begin_.size(); ++k) {
+    const double xs = sx[spike_unknown_[k]];
+    double* xr = x + spike_row_[k];
+    const double* g = spike_values_.data() + spike_begin_[k];
+    const int len = spike_begin_[k + 1] - spike_begin_[k];
+    for (int i = 0; i < len; ++i) xr[i] -= g[i] * xs;
+  }
+}
+
+// ---- Low-rank updates ------------------------------------------------------------------------
+
+bool BandedUpdatedSolver::factor(const BandedMatrix& a, std::string_view variant) {
+  term_upper_.clear();
+  term_lower_.clear();
+  term_coefficient_.clear();
+  z_first_.clear();
+  z_begin_.assign(1, 0);
+  z_values_.clear();
+  column_.assign(static_cast<size_t>(a.size()), 0.0);
+  scratch_.assign(static_cast<size_t>(a.size()), 0.0);
+  return full_.factor(a, variant) && local_.factor(a);
+}
+
+void BandedUpdatedSolver::reserve(int terms, long rows) {
+  const size_t t = static_cast<size_t>(std::max(terms, 0));
+  term_upper_.reserve(t);
+  term_lower_.reserve(t);
+  term_coefficient_.reserve(t);
+  z_first_.reserve(t);
+  z_begin_.reserve(t + 1);
+  z_values_.reserve(static_cast<size_t>(std::max(rows, 0L)));
+  h_.reserve(t * t);
+  h_pivot_.reserve(t);
+  w_.reserve(t);
+}
+
+bool BandedUpdatedSolver::set_updates(const std::vector<int>& upper, const std::vector<int>& lower,
+                                      const std::vector<double>& coefficient) {
+  term_upper_.clear();
+  term_lower_.clear();
+  term_coefficient_.clear();
+  for (size_t k = 0; k < coefficient.size(); ++k) {
+    if (coefficient[k] == 0.0 || (upper[k] < 0 && lower[k] < 0)) continue;
+    term_upper_.push_back(upper[k]);
+    term_lower_.push_back(lower[k]);
+    term_coefficient_.push_back(coefficient[k]);
+  }
+  const int r = updates();
+  z_first_.clear();
+  z_begin_.assign(1, 0);
+  z_values_.clear();
+  for (int k = 0; k < r; ++k) {
+    int idx[2];
+    double val[2];
+    int count = 0;
+    if (term_upper_[static_cast<size_t>(k)] >= 0) {
+      idx[count] = term_upper_[static_cast<size_t>(k)];
+      val[count++] = 1.0;
+    }
+    if (term_lower_[static_cast<size_t>(k)] >= 0) {
+      idx[count] = term_lower_[static_cast<size_t>(k)];
+      val[count++] = -1.0;
+    }
+    int first = 0;
+    int last = -1;
+    local_.solve_local(idx, val, count, tolerance_, column_.data(), scratch_.data(), first, last);
+    z_first_.push_back(first);
+    z_values_.insert(z_values_.end(), column_.begin() + first, column_.begin() + last + 1);
+    z_begin_.push_back(static_cast<int>(z_values_.size()));
+    std::fill(column_.begin() + first, column_.begin() + last + 1, 0.0);
+  }
+  // H = diag(1 / c) + G^T Z, then its LU factorisation with partial pivoting.
+  const size_t ur = static_cast<size_t>(r);
+  h_.assign(ur * ur, 0.0);
+  h_pivot_.assign(ur, 0);
+  w_.assign(ur, 0.0);
+  const auto z_at = [&](int k, int row) {
+    if (row < 0) return 0.0;
+    const int i = row - z_first_[static_cast<size_t>(k)];
+    const int len = z_begin_[static_cast<size_t>(k) + 1] - z_begin_[static_cast<size_t>(k)];
+    return i >= 0 && i < len ? z_values_[static_cast<size_t>(z_begin_[static_cast<size_t>(k)] + i)] : 0.0;
+  };
+  for (int i = 0; i < r; ++i) {
+    for (int k = 0; k < r; ++k) {
+      h_[static_cast<size_t>(i) * ur + static_cast<size_t>(k)] =
+          z_at(k, term_upper_[static_cast<size_t>(i)]) - z_at(k, term_lower_[static_cast<size_t>(i)]);
+    }
+    h_[static_cast<size_t>(i) * ur + static_cast<size_t>(i)] += 1.0 / term_coefficient_[static_cast<size_t>(i)];
+  }
+  for (int c = 0; c < r; ++c) {
+    int piv = c;
+    for (int i = c + 1; i < r; ++i) {
+      if (std::abs(h_[static_cast<size_t>(i) * ur + c]) > std::abs(h_[static_cast<size_t>(piv) * ur + c])) piv = i;
+    }
+    h_pivot_[static_cast<size_t>(c)] = piv;
+    if (piv != c) {
+      for (int k = 0; k < r; ++k) std::swap(h_[static_cast<size_t>(c) * ur + k], h_[static_cast<size_t>(piv) * ur + k]);
+    }
+    const double p = h_[static_cast<size_t>(c) * ur + c];
+    if (!(std::abs(p) > 0.0) || !std::isfinite(p)) return false;
+    for (int i = c + 1; i < r; ++i) {
+      const double f = h_[static_cast<size_t>(i) * ur + c] / p;
+      h_[static_cast<size_t>(i) * ur + c] = f;
+      for (int k = c + 1; k < r; ++k) h_[static_cast<size_t>(i) * ur + k] -= f * h_[static_cast<size_t>(c) * ur + k];
+    }
+  }
+  return true;
+}
+
+void BandedUpdatedSolver::correct(double* y, int* first, int* last) const {
+  const int r = updates();
+  if (r == 0) return;
+  const size_t ur = static_cast<size_t>(r);
+  double* w = w_.data();
+  for (int k = 0; k < r; ++k) {
+    const int iu = term_upper_[static_cast<size_t>(k)];
+    const int il = term_lower_[static_cast<size_t>(k)];
+    w[k] = (iu >= 0 ? y[iu] : 0.0) - (il >= 0 ? y[il] : 0.0);
+  }
+  // w <- H^{-1} w: row swaps in the factorisation's order, then the two triangles.
+  for (int c = 0; c < r; ++c) std::swap(w[c], w[h_pivot_[static_cast<size_t>(c)]]);
+  for (int i = 0; i < r; ++i) {
+    double v = w[i];
+    for (int k = 0; k < i; ++k) v -= h_[static_cast<size_t>(i) * ur + k] * w[k];
+    w[i] = v;
+  }
+  for (int i = r - 1; i >= 0; --i) {
+    double v = w[i];
+    for (int k = i + 1; k < r; ++k) v -= h_[static_cast<size_t>(i) * ur + k] * w[k];
+    w[i] = v / h_[static_cast<size_t>(i) * ur + i];
+  }
+  for (int k = 0; k < r; ++k) {
+    const double wk = w[k];
+    if (wk == 0.0) continue;
+    const int f = z_first_[static_cast<size_t>(k)];
+    const double* z = z_values_.data() + z_begin_[static_cast<size_t>(k)];
+    const int len = z_begin_[static_cast<size_t>(k) + 1] - z_begin_[static_cast<size_t>(k)];
+    for (int i = 0; i < len; ++i) y[f + i] -= z[i] * wk;
+    if (first != nullptr && len > 0) {
+      *first = std::min(*first, f);
+      *last = std::max(*last, f + len - 1);
+    }
+  }
+}
+
+void BandedUpdatedSolver::solve(double* x) const {
+  full_.solve(x);
+  correct(x, nullptr, nullptr);
+}
+
+void BandedUpdatedSolver::solve_local(const int* rhs_index, const double* rhs_value, int count, double tol,
+                                      double* out, double* work, int& first, int& last) const {
+  local_.solve_local(rhs_index, rhs_value, count, tol, out, work, first, last);
+  if (last < first) return;
+  correct(out, &first, &last);
 }
 
 }  // namespace pantosim

@@ -19,6 +19,7 @@
 
 #include "pantosim/error.hpp"
 #include "pantosim/simulation/run_plan.hpp"
+#include "../simd/kernels.hpp"
 
 namespace pantosim {
 namespace {
@@ -36,55 +37,6 @@ void mass_times(const FeSimulationData& d, const double* x, double* y) {
     for (int i = 0; i < d.mass.size(); ++i) y[i] = m[i] * x[i];
   } else {
     d.mass.multiply(x, y);
-  }
-}
-
-// Constants of the vector passes of one step (Newmark/HHT, Rayleigh damping).
-struct StepConstants {
-  double dt, al, cu, cvel, bR, aR;  // step, alpha, predictor weights, Rayleigh b and a
-  double bu, gv;                    // beta dt^2, gamma dt: corrector weights
-  double cm1, inv_ck;               // 1 + (1+alpha) gamma dt aR; 1 / ((1+alpha)(gamma dt bR + beta dt^2))
-  double c_up, c_vp;                // K0 a1 weights advancing K0 up and K0 vp
-  double inv_1pal;                  // 1 / (1 + alpha)
-};
-
-// Predictors up, vp and rhs_base = alpha r0 - (1+alpha) (K0 up + bR K0 vp + aR M vp), copied
-// into a0. `mv` is M vp for a consistent mass, the diagonal of M for a lumped one (kLumped).
-// One fused pass; __restrict lets the compiler vectorise it.
-template <bool kLumped>
-void predict(int n, const StepConstants& c, const double* __restrict u, const double* __restrict v,
-             const double* __restrict a, const double* __restrict ku, const double* __restrict kv,
-             const double* __restrict mv, const double* __restrict r0, double* __restrict up,
-             double* __restrict vp, double* __restrict base, double* __restrict a0) {
-  for (int i = 0; i < n; ++i) {
-    const double vpi = v[i] + c.cvel * a[i];
-    up[i] = u[i] + c.dt * v[i] + c.cu * a[i];
-    if constexpr (kLumped) vp[i] = vpi;
-    const double mvp = kLumped ? mv[i] * vpi : mv[i];
-    const double bi = c.al * r0[i] - (1.0 + c.al) * (ku[i] + c.bR * kv[i] + c.aR * mvp);
-    base[i] = bi;
-    a0[i] = bi;
-  }
-}
-
-// Newmark corrector from a1 (in a0): u, v, a; K0 a1 = (S0 a1 - cm1 M a1) / ck with S0 a1 in
-// `s0a`, which advances K0 up, K0 vp to the next predictors; HHT: (1+alpha) r1 = alpha r0 -
-// M a1 (+ the contact loads, added by the caller). `ma` as `mv` in predict().
-template <bool kLumped>
-void correct(int n, const StepConstants& c, const double* __restrict a0, const double* __restrict up,
-             const double* __restrict vp, const double* __restrict s0a, const double* __restrict ma,
-             double* __restrict u, double* __restrict v, double* __restrict a, double* __restrict ku,
-             double* __restrict kv, double* __restrict r) {
-  for (int i = 0; i < n; ++i) {
-    const double a1 = a0[i];
-    const double ma1 = kLumped ? ma[i] * a1 : ma[i];
-    const double ka = (s0a[i] - c.cm1 * ma1) * c.inv_ck;
-    u[i] = up[i] + c.bu * a1;
-    v[i] = vp[i] + c.gv * a1;
-    a[i] = a1;
-    ku[i] += c.dt * kv[i] + c.c_up * ka;
-    kv[i] += c.c_vp * ka;
-    r[i] = (c.al * r[i] - ma1) * c.inv_1pal;
   }
 }
 
@@ -142,25 +94,19 @@ double dropper_correction(const FeSimulationData& d, size_t i, const Eigen::Vect
   return f - d.dropper_f0[i] - d.dropper_k[i] * delta;
 }
 
-// Factorise S for the droppers marked in trial_slack.
-void refactor(FeSimulationData& d) {
-  d.iteration_work = d.iteration_base;
+// Update the solver of S for the droppers marked in trial_slack: each slack dropper adds
+// (1+alpha) beta dt^2 (kc - k) g g^T to S0.
+void update_solver(FeSimulationData& d) {
   const double c = (1.0 + d.alpha) * d.beta * d.time_step * d.time_step;
   for (size_t i = 0; i < d.slack.size(); ++i) {
-    if (!d.trial_slack[i]) continue;
-    const double dk = c * (d.dropper_kc[i] - d.dropper_k[i]);
-    const int up = d.dropper_upper[i];
-    const int lo = d.dropper_lower[i];
-    if (up >= 0) d.iteration_work.add(up, up, dk);
-    if (lo >= 0) d.iteration_work.add(lo, lo, dk);
-    if (up >= 0 && lo >= 0) d.iteration_work.add(up, lo, -dk);
+    d.update_coefficient[i] = d.trial_slack[i] ? c * (d.dropper_kc[i] - d.dropper_k[i]) : 0.0;
   }
-  if (!d.factor.factor(d.iteration_work)) {
-    throw SimulationError("the FE iteration matrix is not positive definite (check the dropper "
-                          "and support stiffnesses)");
+  if (!d.solver.set_updates(d.dropper_upper, d.dropper_lower, d.update_coefficient)) {
+    throw SimulationError("the FE iteration matrix became singular with the slack droppers (check "
+                          "the dropper and support stiffnesses)");
   }
   d.factored_slack = d.trial_slack;
-  ++d.statistics.factorizations;
+  ++d.statistics.solver_updates;
 }
 
 // Record a history sample and any snapshot due at the current step.
@@ -344,7 +290,15 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
     d.slack.push_back(s.taut ? 0 : 1);
   }
   d.trial_slack = d.slack;
-  refactor(d);
+  if (!d.solver.factor(d.iteration_base)) {
+    throw SimulationError("the FE iteration matrix is not positive definite (check the dropper "
+                          "and support stiffnesses)");
+  }
+  ++d.statistics.factorizations;
+  // Room for every dropper slack at once with long responses, so that fe_step() does not allocate.
+  d.solver.reserve(static_cast<int>(D), 512L * static_cast<long>(D));
+  d.update_coefficient.assign(D, 0.0);
+  update_solver(d);
 
   // Pantographs.
   const int P = static_cast<int>(pantographs.size());
@@ -487,7 +441,9 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   // through the responses), r(up, vp) = K0 (up + bR vp) + aR M vp, with K0 up and K0 vp from
   // the recursion (exact products at step 0 and every kStiffnessResync steps). a0 starts as a
   // copy of rhs_base.
-  StepConstants sc{};
+  const simd::Kernels& kernels = simd::simd_kernels();
+  simd::StepPass sc{};
+  sc.n = n;
   sc.dt = dt;
   sc.al = al;
   sc.cu = (0.5 - be) * dt * dt;
@@ -501,25 +457,34 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   sc.c_up = sc.bu + dt * sc.gv + sc.cu;
   sc.c_vp = sc.gv + sc.cvel;
   sc.inv_1pal = 1.0 / (1.0 + al);
-  double* ku = d.stiffness_up.data();
-  double* kv = d.stiffness_vp.data();
-  double* a0 = d.a0.data();
-  const double* m = d.mass.diagonal_entries().data();
+  sc.lumped = d.lumped;
+  sc.u = u;
+  sc.v = v;
+  sc.a = a;
+  sc.ku = d.stiffness_up.data();
+  sc.kv = d.stiffness_vp.data();
+  sc.r = d.internal.data();
+  sc.up = up;
+  sc.vp = vp;
+  sc.base = base;
+  sc.a0 = d.a0.data();
+  double* a0 = sc.a0;
   if (d.step_index % kStiffnessResync == 0) {
     for (int i = 0; i < n; ++i) {
       up[i] = u[i] + dt * v[i] + sc.cu * a[i];
       vp[i] = v[i] + sc.cvel * a[i];
     }
-    d.stiffness_rows.multiply(up, ku);
-    d.stiffness_rows.multiply(vp, kv);
+    d.stiffness_rows.multiply(up, sc.ku);
+    d.stiffness_rows.multiply(vp, sc.kv);
   }
   if (d.lumped) {
-    predict<true>(n, sc, u, v, a, ku, kv, m, d.internal.data(), up, vp, base, a0);
+    sc.mass = d.mass.diagonal_entries().data();
   } else {
     for (int i = 0; i < n; ++i) vp[i] = v[i] + sc.cvel * a[i];
     d.mass.multiply(vp, rhs);
-    predict<false>(n, sc, u, v, a, ku, kv, rhs, d.internal.data(), up, d.scratch.data(), base, a0);
+    sc.mass = rhs;
   }
+  kernels.predict(sc);
   if (al != 0.0) {
     for (int p = 0; p < P; ++p) {
       const FeContactPoint& c = d.contact[static_cast<size_t>(p)];
@@ -540,7 +505,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
 
   const size_t D = d.slack.size();
   d.trial_slack = d.slack;
-  if (d.trial_slack != d.factored_slack) refactor(d);
+  if (d.trial_slack != d.factored_slack) update_solver(d);
   bool settled = false;
   for (int pass = 1; pass <= d.max_iterations; ++pass) {
     // Right-hand side with the slack corrections at the predictor, and the free solve.
@@ -551,7 +516,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       if (d.dropper_upper[k] >= 0) d.a0(d.dropper_upper[k]) -= (1.0 + al) * c;
       if (d.dropper_lower[k] >= 0) d.a0(d.dropper_lower[k]) += (1.0 + al) * c;
     }
-    d.factor.solve(a0);
+    d.solver.solve(a0);
     ++d.statistics.solves;
     // Local responses to unit contact loads and the compliance between contact points.
     for (int p = 0; p < P; ++p) {
@@ -567,7 +532,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
         val[count] = c.shape[static_cast<size_t>(j)];
         ++count;
       }
-      d.factor.solve_local(idx, val, count, kLocalTolerance, s.data(), d.work.data(),
+      d.solver.solve_local(idx, val, count, kLocalTolerance, s.data(), d.work.data(),
                            d.response_first[static_cast<size_t>(p)], d.response_last[static_cast<size_t>(p)]);
       d.height0(p) = contact_value(c, d.up) + be * dt * dt * contact_value(c, d.a0);
       d.velocity0(p) = contact_value(c, d.vp) + ga * dt * contact_value(c, d.a0);
@@ -607,11 +572,11 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       break;
     }
     ++d.statistics.dropper_iterations;
-    if (pass < d.max_iterations) refactor(d);
+    if (pass < d.max_iterations) update_solver(d);
   }
   if (!settled) {
     ++d.statistics.unconverged_steps;
-    d.trial_slack = d.factored_slack;  // the last solve was made with the factored states
+    d.trial_slack = d.factored_slack;  // the last solve was made with the solver's states
   }
 
   // Accept: a1 = a0 + (1+alpha) sum_p F_p s_p (in a0), then the Newmark updates.
@@ -641,12 +606,11 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       if (dof >= 0) base[dof] += (1.0 + al) * d.z(num_states + p) * c.shape[static_cast<size_t>(j)];
     }
   }
-  if (d.lumped) {
-    correct<true>(n, sc, a0, up, vp, base, m, u, v, a, ku, kv, d.internal.data());
-  } else {
+  if (!d.lumped) {
     d.mass.multiply(a0, rhs);
-    correct<false>(n, sc, a0, up, vp, base, rhs, u, v, a, ku, kv, d.internal.data());
+    sc.mass = rhs;
   }
+  const double finite = kernels.correct(sc);
   double* r = d.internal.data();
   if (al != 0.0) {
     for (int p = 0; p < P; ++p) {
@@ -678,7 +642,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   }
   ++d.step_index;
   ++d.statistics.steps;
-  if (!std::isfinite(d.u.sum() + d.v.sum() + d.panto_state.sum())) {
+  if (!std::isfinite(finite + d.panto_state.sum())) {
     throw SimulationError(fmt::format(
         "the FE state became non-finite at t = {:.6g} s (step {}): an input is unphysical "
         "(check stiffnesses, masses and run.time_step_s)", d.time(), d.step_index));

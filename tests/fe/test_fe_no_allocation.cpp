@@ -52,7 +52,8 @@ TEST(FeNoAllocation, SteppingWithSlackDroppersTwoPantographsAndSnapshotsAllocate
     while (!d.done()) fe_step(model, pantographs, d);
     test::allocations::stop();
     EXPECT_EQ(test::allocations::count(), 0) << mass;
-    EXPECT_GT(d.statistics.factorizations, 2) << mass << ": no dropper changed state";
+    EXPECT_EQ(d.statistics.factorizations, 1) << mass;
+    EXPECT_GT(d.statistics.solver_updates, 2) << mass << ": no dropper changed state";
     EXPECT_GT(d.result.snapshots.size(), 15u) << mass;
   }
 }

@@ -6,9 +6,18 @@
 /// band solver is several times faster per step than a general sparse one (docs/fe-model.md).
 
 #include <cstddef>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace pantosim {
+
+/// The SIMD kernel variant the FE solver uses on this processor: the widest it supports
+/// ("baseline", "avx2" or "avx512"), unless the environment variable PANTOSIM_SIMD names a
+/// narrower one (docs/fe-model.md, "Speed").
+std::string simd_variant();
+/// Every variant compiled in that this processor can run, narrowest first.
+std::vector<std::string> available_simd_variants();
 
 /// Symmetric n x n matrix with A(i, j) = 0 for |i - j| > b. The lower band is stored by rows:
 /// row i holds A(i, i-b) ... A(i, i-1) contiguously (entries left of column 0 are zero).
@@ -35,7 +44,6 @@ class BandedMatrix {
   const std::vector<double>& lower_entries() const { return lower_; }
 
  private:
-  friend class BandedTwoSidedLdlt;
   int n_ = 0;
   int b_ = 0;
   std::vector<double> diag_;          ///< n
@@ -80,7 +88,7 @@ class BandedLdlt {
                    double* out, double* work, int& first, int& last) const;
 
  private:
-  friend class BandedTwoSidedLdlt;
+  friend class BandedPartitionedLdlt;
   int n_ = 0;
   int b_ = 0;
   bool ok_ = false;
@@ -90,34 +98,112 @@ class BandedLdlt {
   std::vector<double> row_work_;      ///< b + 1, scratch of factor()
 };
 
-/// Two-sided ("twisted") LDL^T of the same kind of matrix, for a faster full solve: the upper
-/// half is factorised from the top, the lower half from the bottom (reversed order), and the b
-/// unknowns in the middle, which separate them, by a small dense Cholesky of their Schur
-/// complement. Forward and backward substitution then run as two independent recurrences,
-/// interleaved, which halves the latency chain of the single-sided solve (the band solve is
-/// latency-bound, not bandwidth-bound, at b of a few). Same arithmetic cost as BandedLdlt;
-/// results agree with it to round-off. Falls back to BandedLdlt for small n or large b.
-class BandedTwoSidedLdlt {
+/// The same factorisation split into independent parts, for a fast full solve
+/// (docs/fe-model.md, "Speed"). The rows are cut into `lanes` interior blocks separated by
+/// blocks of b rows (the separators, which decouple the interiors); each interior is
+/// factorised on its own and the lanes are solved together, interleaved, so that the vector
+/// unit advances `lanes` recurrences per instruction and the latency chain of the solve is
+/// `lanes` times shorter. The separators are then found from the small dense Schur complement
+/// of the interiors, and each interior is corrected by its spikes (its response to the
+/// separators next to it), kept only where they exceed 2^-60 of their peak: the matrices of
+/// the FE step have fast-decaying inverses, so the spikes are a few dozen rows long.
+/// Results agree with BandedLdlt to round-off. Falls back to it for small n.
+class BandedPartitionedLdlt {
  public:
   /// Factorise; returns false if the matrix is not positive definite. Allocates only the
-  /// first time (or when the size grows).
-  bool factor(const BandedMatrix& a);
+  /// first time (or when the size changes).
+  /// `variant` names the SIMD kernels to use (one of available_simd_variants(); empty: the
+  /// default, simd_variant()).
+  bool factor(const BandedMatrix& a, std::string_view variant = {});
   bool ok() const { return ok_; }
   int size() const { return n_; }
+  /// Interior blocks solved together (1 when the plain factorisation is used).
+  int lanes() const { return partitioned_ ? lanes_ : 1; }
+  /// Spikes kept, and their rows in all (the cost of the correction step, per solve).
+  int spikes() const { return static_cast<int>(spike_unknown_.size()); }
+  long spike_rows() const { return static_cast<long>(spike_values_.size()); }
   /// x <- A^{-1} x, x of length n. Does not allocate.
   void solve(double* x) const;
 
  private:
   int n_ = 0;
   int b_ = 0;
-  int split_ = 0;                     ///< k: rows [0, k) top, [k, k + b) middle, [k + b, n) bottom
-  bool two_sided_ = false;            ///< false: `top_` holds the whole matrix
+  int lanes_ = 1;
+  const void* kernels_ = nullptr;     ///< the simd::Kernels in use
+  int rows_ = 0;                      ///< rows per interior block (the last one padded)
+  bool partitioned_ = false;          ///< false: `whole_` holds the factor
   bool ok_ = false;
-  BandedMatrix top_matrix_;           ///< rows [0, k + b), natural order
-  BandedMatrix bottom_matrix_;        ///< rows [k, n), reversed order
-  BandedLdlt top_;                    ///< of top_matrix_ (its last b rows give the coupling)
-  BandedLdlt bottom_;                 ///< of bottom_matrix_
-  std::vector<double> middle_;        ///< b x b, Cholesky factor of the middle Schur complement
+  BandedLdlt whole_;
+  std::vector<int> start_;            ///< first row of each interior block
+  std::vector<int> count_;            ///< its real rows (<= rows_)
+  std::vector<int> separator_;        ///< first row of each separator block
+  BandedMatrix block_matrix_;         ///< scratch of factor()
+  BandedLdlt block_factor_;           ///< scratch of factor()
+  std::vector<double> lane_lower_;    ///< (rows_ + b) b lanes, interleaved (simd/kernels.hpp)
+  std::vector<double> lane_inv_diag_; ///< rows_ lanes
+  mutable std::vector<double> lane_x_;  ///< rows_ lanes, solve scratch
+  // Couplings A(i, g) of separator rows g to interior rows i: row g's entries at
+  // [coupling_begin_[s], coupling_begin_[s + 1]) for separator unknown s.
+  std::vector<int> coupling_begin_, coupling_row_;
+  std::vector<double> coupling_value_;
+  std::vector<double> schur_;         ///< Cholesky factor of the separators' Schur complement
+  mutable std::vector<double> separator_x_;  ///< solve scratch
+  // Truncated spikes: spike k subtracts spike_values_[spike_begin_[k] + i] x_s from row
+  // spike_row_[k] + i, s = spike_unknown_[k].
+  std::vector<int> spike_unknown_, spike_row_, spike_begin_;
+  std::vector<double> spike_values_;
+  std::vector<double> spike_work_;    ///< scratch of factor()
+};
+
+/// Solves (A + sum_k c_k g_k g_k^T) x = r with A factorised once, for the FE step's slack
+/// droppers (docs/fe-model.md, "Dynamics"): g_k = e_{i_k} - e_{j_k} (either index -1 when that
+/// end is fixed), c_k the change of the dropper's stiffness term. By the Woodbury identity,
+///   x = y - Z H^{-1} G^T y,  y = A^{-1} r,  Z = A^{-1} G,  H = diag(1 / c_k) + G^T Z,
+/// with the columns of Z local responses (BandedLdlt::solve_local), so a dropper changing state
+/// costs a few local solves and a small dense factorisation instead of a new factorisation of
+/// A. Results agree with factorising the updated matrix to the local solves' truncation.
+class BandedUpdatedSolver {
+ public:
+  /// Factorise A (both factors: partitioned for full solves, one-sided for local ones); returns
+  /// false if A is not positive definite. Clears the updates.
+  bool factor(const BandedMatrix& a, std::string_view variant = {});
+  bool ok() const { return full_.ok() && local_.ok(); }
+  int size() const { return full_.size(); }
+  /// Replace the rank-one terms: term k couples `upper[k]` and `lower[k]` (-1: none) with
+  /// coefficient `coefficient[k]` (terms with coefficient 0 are skipped). Returns false if the
+  /// updated matrix is singular. Allocates only when more terms than before need storage.
+  bool set_updates(const std::vector<int>& upper, const std::vector<int>& lower,
+                   const std::vector<double>& coefficient);
+  /// Reserve storage for up to `terms` terms with `rows` rows of responses in all, so that
+  /// set_updates() within those bounds does not allocate.
+  void reserve(int terms, long rows);
+  /// Rank-one terms in use.
+  int updates() const { return static_cast<int>(term_upper_.size()); }
+  /// x <- (A + updates)^{-1} x, x of length n. Does not allocate.
+  void solve(double* x) const;
+  /// As BandedLdlt::solve_local, for the updated matrix: writes x into `out` over the returned
+  /// [first, last] (zero on entry outside it), `work` scratch of length n, zero on entry/exit.
+  void solve_local(const int* rhs_index, const double* rhs_value, int count, double tol,
+                   double* out, double* work, int& first, int& last) const;
+  /// The partitioned factor (for benchmarks and diagnostics).
+  const BandedPartitionedLdlt& full_factor() const { return full_; }
+
+ private:
+  // y <- y - Z H^{-1} G^T y over the rows where Z is stored; widens [first, last] if given.
+  void correct(double* y, int* first, int* last) const;
+
+  BandedPartitionedLdlt full_;
+  BandedLdlt local_;
+  double tolerance_ = 1e-14;          ///< relative truncation of the columns of Z
+  std::vector<int> term_upper_, term_lower_;
+  std::vector<double> term_coefficient_;
+  // Z column k: z_values_[z_begin_[k] + i] is row z_first_[k] + i.
+  std::vector<int> z_first_, z_begin_;
+  std::vector<double> z_values_;
+  std::vector<double> h_;             ///< LU factor of H, row-major, with pivots h_pivot_
+  std::vector<int> h_pivot_;
+  std::vector<double> column_, scratch_;  ///< n, zero between uses
+  mutable std::vector<double> w_;     ///< terms, solve scratch
 };
 
 }  // namespace pantosim

@@ -3,8 +3,8 @@
 /// The coupled pantograph - FE catenary simulation (catenary.method = "fe"; docs/fe-model.md,
 /// "Dynamics"). The line moves about its static equilibrium: u, v, a are the dynamic
 /// deviations of every DOF from solve_fe_statics(). Time integration is HHT-alpha (alpha = 0:
-/// Newmark average acceleration) with Rayleigh damping; the iteration matrix is factorised once
-/// and again only when a dropper goes slack or taut. Each pantograph is integrated by the
+/// Newmark average acceleration) with Rayleigh damping; the iteration matrix is factorised once,
+/// and the slack droppers' change of it enters as a low-rank update (BandedUpdatedSolver). Each pantograph is integrated by the
 /// trapezoidal rule, coupled implicitly to the wire through its contact force (penalty contact
 /// at the moving point, Hermite shape functions) by Newton iterations on a few unknowns.
 ///
@@ -25,7 +25,8 @@ namespace pantosim {
 /// What the integrator did over a run (for benchmarks and diagnostics).
 struct FeRunStatistics {
   long steps = 0;                     ///< steps taken
-  long factorizations = 0;            ///< factorisations of the iteration matrix
+  long factorizations = 0;            ///< factorisations of the iteration matrix (one per run)
+  long solver_updates = 0;            ///< low-rank updates of it (slack dropper sets)
   long solves = 0;                    ///< full solves with it
   long dropper_iterations = 0;        ///< extra passes because a dropper changed state
   long newton_iterations = 0;         ///< contact Newton iterations over the run
@@ -62,9 +63,8 @@ struct FeSimulationData {
   BandedMatrix stiffness;             ///< K0, every dropper taut
   BandedRows stiffness_rows;          ///< K0 by full rows, for the product each step
   BandedMatrix mass;                  ///< M, with dropper masses
-  BandedMatrix iteration_base;        ///< M + (1+alpha)(gamma dt C + beta dt^2 K0)
-  BandedMatrix iteration_work;        ///< the base with the slack droppers' change
-  BandedLdlt factor;                  ///< of the iteration matrix for `factored_slack`
+  BandedMatrix iteration_base;        ///< S0 = M + (1+alpha)(gamma dt C + beta dt^2 K0)
+  BandedUpdatedSolver solver;         ///< S0 factorised once, updated for `factored_slack`
   Eigen::VectorXd offsets;            ///< m, per pantograph
   std::vector<int> state_offset;      ///< start of each pantograph's state in `panto_state`
   std::vector<double> reference_height;  ///< m, static wire height each pantograph starts at
@@ -77,7 +77,8 @@ struct FeSimulationData {
   std::vector<unsigned char> dropper_can_slack;
   std::vector<unsigned char> slack;          ///< state at the current time
   std::vector<unsigned char> trial_slack;    ///< state assumed for the step being solved
-  std::vector<unsigned char> factored_slack; ///< state the factor was made for
+  std::vector<unsigned char> factored_slack; ///< state the solver's updates were made for
+  std::vector<double> update_coefficient;    ///< per dropper, its term in the solver (scratch)
 
   // Output sampling.
   std::vector<std::vector<int>> snapshot_element;  ///< [wire][point], -1 = off the wire

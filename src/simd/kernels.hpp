@@ -1,0 +1,61 @@
+#pragma once
+// Hot loops of the FE time step, compiled once per instruction set (kernels_baseline.cpp,
+// kernels_avx2.cpp, kernels_avx512.cpp include kernels.inc) and chosen at run time by
+// simd_kernels() from what the processor supports (docs/fe-model.md, "Speed"). Internal to
+// the library; the kernel files include no other header, so that no inline function compiled
+// for a newer instruction set can be picked by the linker for baseline code.
+
+namespace pantosim::simd {
+
+/// The two vector passes of an FE time step (HHT-alpha / Newmark with Rayleigh damping,
+/// src/simulation/fe_simulate.cpp): constants and the n-vectors they read and write.
+struct StepPass {
+  int n = 0;
+  double dt, al, cu, cvel, bR, aR;  // step, alpha, predictor weights, Rayleigh b and a
+  double bu, gv;                    // beta dt^2, gamma dt: corrector weights
+  double cm1, inv_ck;               // 1 + (1+alpha) gamma dt aR; 1 / ((1+alpha)(gamma dt bR + beta dt^2))
+  double c_up, c_vp;                // K0 a1 weights advancing K0 up and K0 vp
+  double inv_1pal;                  // 1 / (1 + alpha)
+  bool lumped;                      // `mass` is the diagonal of M; else M vp (predict) or M a1 (correct)
+  const double* mass;
+  double* u; double* v; double* a;  // state at the start of the step, updated by correct
+  double* ku; double* kv;           // K0 up and K0 vp, advanced by correct
+  double* r;                        // C v + f_int(u) (HHT), updated by correct
+  double* up; double* vp;           // predictors (predict writes vp only when lumped)
+  double* base;                     // rhs without the sparse loads (predict), S0 a1 (correct)
+  double* a0;                       // copy of base (predict), the solved a1 (correct)
+};
+
+/// One instruction-set variant of the kernels.
+struct Kernels {
+  const char* name;   ///< "baseline", "avx2" or "avx512"
+  int lanes;          ///< independent band systems solved together by lane_solve
+  /// x <- A^{-1} x for `lanes` independent unit-lower LDL^T factors of the same size and
+  /// half-bandwidth b (BandedPartitionedLdlt in fe_banded.cpp). x in the natural layout: lane j's
+  /// row r at x[j stride + r], for r < rows, except the last lane, which has `tail` rows (and
+  /// is padded with zeros). The factors are interleaved: L(r, r - b + t) of lane j at
+  /// lower[(r b + t) lanes + j], with `rows + b` rows of `lower` (the last b zero), 1/D at
+  /// inv_diag[r lanes + j]. `lane` is scratch of rows x lanes (the solve runs there).
+  void (*lane_solve)(int b, int rows, int tail, int stride, const double* lower, const double* inv_diag,
+                     double* x, double* lane);
+  /// Predictors up, vp and base = alpha r0 - (1+alpha)(K0 up + bR K0 vp + aR M vp), copied
+  /// into a0.
+  void (*predict)(const StepPass& p);
+  /// Newmark corrector from a1 (in a0): u, v, a; K0 a1 = (S0 a1 - cm1 M a1) / ck from S0 a1
+  /// (in base) advances ku, kv; r <- (alpha r - M a1) / (1 + alpha). Returns a sum that is
+  /// finite if and only if every new u and v is.
+  double (*correct)(const StepPass& p);
+};
+
+/// The variant for this processor: the widest one it supports, unless the environment
+/// variable PANTOSIM_SIMD names a narrower one ("baseline", "avx2", "avx512").
+const Kernels& simd_kernels();
+
+/// Every variant compiled in that this processor can run (narrowest first), for tests.
+int available_kernels(const Kernels** out, int capacity);
+
+namespace baseline { const Kernels& kernels(); }
+namespace avx2 { const Kernels& kernels(); }
+namespace avx512 { const Kernels& kernels(); }
+
+}  // namespace pantosim::simd

@@ -1,0 +1,213 @@
+// Body of the SIMD kernels (see kernels.hpp). Included by kernels_<isa>.cpp with
+// PANTOSIM_SIMD_NAMESPACE, PANTOSIM_SIMD_NAME and PANTOSIM_SIMD_LANES defined; the compiler
+// vectorises the loops over lanes for the instruction set of that file. No header included.
+
+namespace pantosim::simd::PANTOSIM_SIMD_NAMESPACE {
+namespace {
+
+constexpr int kLanes = PANTOSIM_SIMD_LANES;
+
+// Forward substitution with a register window of the last B solved rows (in the row r
+// recurrence the term in row r - 1 is subtracted last, alone, so the dependency chain from one
+// row to the next is one multiply and one subtraction), scaling by 1/D, then backward
+// substitution in dot-product form: x_r = z_r - sum_{t=1..B} L(r + t, r) x_{r+t}, with
+// L(r + t, r) at entry B - t of row r + t. x in the lane layout.
+template <int B>
+void solve_fixed(int rows, const double* __restrict lower, const double* __restrict inv_diag,
+                 double* __restrict x) {
+  constexpr int P = kLanes;
+  double w[B][P];
+  for (int t = 0; t < B; ++t) {
+    for (int j = 0; j < P; ++j) w[t][j] = 0.0;
+  }
+  for (int r = 0; r < rows; ++r) {
+    const double* l = lower + static_cast<long>(r) * B * P;
+    double* xr = x + static_cast<long>(r) * P;
+    double s[P];
+    for (int j = 0; j < P; ++j) s[j] = xr[j];
+    for (int t = 0; t < B - 1; ++t) {
+      for (int j = 0; j < P; ++j) s[j] -= l[t * P + j] * w[t][j];
+    }
+    for (int j = 0; j < P; ++j) s[j] -= l[(B - 1) * P + j] * w[B - 1][j];
+    for (int t = 0; t < B - 1; ++t) {
+      for (int j = 0; j < P; ++j) w[t][j] = w[t + 1][j];
+    }
+    const double* dr = inv_diag + static_cast<long>(r) * P;
+    for (int j = 0; j < P; ++j) {
+      w[B - 1][j] = s[j];
+      xr[j] = s[j] * dr[j];
+    }
+  }
+  // Backward: w[t] = x_{r+1+t}; rows >= `rows` are zero (and so are their L entries).
+  for (int t = 0; t < B; ++t) {
+    for (int j = 0; j < P; ++j) w[t][j] = 0.0;
+  }
+  for (int r = rows - 1; r >= 0; --r) {
+    double* xr = x + static_cast<long>(r) * P;
+    double s[P];
+    for (int j = 0; j < P; ++j) s[j] = xr[j];
+    for (int t = B; t >= 2; --t) {
+      const double* l = lower + (static_cast<long>(r + t) * B + (B - t)) * P;
+      for (int j = 0; j < P; ++j) s[j] -= l[j] * w[t - 1][j];
+    }
+    const double* l1 = lower + (static_cast<long>(r + 1) * B + (B - 1)) * P;
+    for (int j = 0; j < P; ++j) s[j] -= l1[j] * w[0][j];
+    for (int t = B - 1; t >= 1; --t) {
+      for (int j = 0; j < P; ++j) w[t][j] = w[t - 1][j];
+    }
+    for (int j = 0; j < P; ++j) {
+      w[0][j] = s[j];
+      xr[j] = s[j];
+    }
+  }
+}
+
+// Any bandwidth (slower: the window is not in registers).
+void solve_generic(int b, int rows, const double* __restrict lower, const double* __restrict inv_diag,
+                   double* __restrict x) {
+  constexpr int P = kLanes;
+  for (int r = 0; r < rows; ++r) {
+    const double* l = lower + static_cast<long>(r) * b * P;
+    double s[P];
+    for (int j = 0; j < P; ++j) s[j] = x[static_cast<long>(r) * P + j];
+    for (int t = 0; t < b; ++t) {
+      const int c = r - b + t;
+      if (c < 0) continue;
+      for (int j = 0; j < P; ++j) s[j] -= l[t * P + j] * x[static_cast<long>(c) * P + j];
+    }
+    for (int j = 0; j < P; ++j) x[static_cast<long>(r) * P + j] = s[j];
+  }
+  for (int r = 0; r < rows; ++r) {
+    for (int j = 0; j < P; ++j) x[static_cast<long>(r) * P + j] *= inv_diag[static_cast<long>(r) * P + j];
+  }
+  for (int r = rows - 1; r >= 0; --r) {
+    double s[P];
+    for (int j = 0; j < P; ++j) s[j] = x[static_cast<long>(r) * P + j];
+    for (int t = 1; t <= b && r + t < rows; ++t) {
+      const double* l = lower + (static_cast<long>(r + t) * b + (b - t)) * P;
+      for (int j = 0; j < P; ++j) s[j] -= l[j] * x[static_cast<long>(r + t) * P + j];
+    }
+    for (int j = 0; j < P; ++j) x[static_cast<long>(r) * P + j] = s[j];
+  }
+}
+
+// Natural layout (lane j's row r at x[j stride + r]; the last lane has `tail` rows) to the lane
+// layout (lane[r lanes + j], the last lane padded with zeros), the solve, and back.
+void lane_solve(int b, int rows, int tail, int stride, const double* lower, const double* inv_diag,
+                double* __restrict x, double* __restrict lane) {
+  constexpr int P = kLanes;
+  for (int r = 0; r < tail; ++r) {
+    double* out = lane + static_cast<long>(r) * P;
+    for (int j = 0; j < P; ++j) out[j] = x[static_cast<long>(j) * stride + r];
+  }
+  for (int r = tail; r < rows; ++r) {
+    double* out = lane + static_cast<long>(r) * P;
+    for (int j = 0; j < P - 1; ++j) out[j] = x[static_cast<long>(j) * stride + r];
+    out[P - 1] = 0.0;
+  }
+  switch (b) {
+    case 1: solve_fixed<1>(rows, lower, inv_diag, lane); break;
+    case 2: solve_fixed<2>(rows, lower, inv_diag, lane); break;
+    case 3: solve_fixed<3>(rows, lower, inv_diag, lane); break;
+    case 4: solve_fixed<4>(rows, lower, inv_diag, lane); break;
+    case 5: solve_fixed<5>(rows, lower, inv_diag, lane); break;
+    case 6: solve_fixed<6>(rows, lower, inv_diag, lane); break;
+    case 7: solve_fixed<7>(rows, lower, inv_diag, lane); break;
+    case 8: solve_fixed<8>(rows, lower, inv_diag, lane); break;
+    case 9: solve_fixed<9>(rows, lower, inv_diag, lane); break;
+    default: solve_generic(b, rows, lower, inv_diag, lane); break;
+  }
+  for (int r = 0; r < tail; ++r) {
+    const double* in = lane + static_cast<long>(r) * P;
+    for (int j = 0; j < P; ++j) x[static_cast<long>(j) * stride + r] = in[j];
+  }
+  for (int r = tail; r < rows; ++r) {
+    const double* in = lane + static_cast<long>(r) * P;
+    for (int j = 0; j < P - 1; ++j) x[static_cast<long>(j) * stride + r] = in[j];
+  }
+}
+
+// The loops take every vector as a __restrict parameter, so that the compiler knows the
+// stores alias neither each other nor the constants, and vectorises them.
+template <bool kLumped>
+void predict_loop(int n, const StepPass& c, const double* __restrict u, const double* __restrict v,
+                  const double* __restrict a, const double* __restrict ku, const double* __restrict kv,
+                  const double* __restrict mv, const double* __restrict r0, double* __restrict up,
+                  double* __restrict vp, double* __restrict base, double* __restrict a0) {
+  for (int i = 0; i < n; ++i) {
+    const double vpi = v[i] + c.cvel * a[i];
+    up[i] = u[i] + c.dt * v[i] + c.cu * a[i];
+    if constexpr (kLumped) vp[i] = vpi;
+    const double mvp = kLumped ? mv[i] * vpi : mv[i];
+    const double bi = c.al * r0[i] - (1.0 + c.al) * (ku[i] + c.bR * kv[i] + c.aR * mvp);
+    base[i] = bi;
+    a0[i] = bi;
+  }
+}
+
+// 0 x is 0 for finite x and NaN for an infinite or NaN one: the returned sum of 0 u + 0 v is
+// finite if and only if every u and v is (kLanes partial sums keep it a vector loop).
+template <bool kLumped>
+double correct_loop(int n, const StepPass& c, const double* __restrict a0, const double* __restrict up,
+                    const double* __restrict vp, const double* __restrict s0a, const double* __restrict ma,
+                    double* __restrict u, double* __restrict v, double* __restrict a, double* __restrict ku,
+                    double* __restrict kv, double* __restrict r) {
+  constexpr int P = kLanes;
+  double finite[P];
+  for (int j = 0; j < P; ++j) finite[j] = 0.0;
+  int i = 0;
+  for (; i + P <= n; i += P) {
+    for (int j = 0; j < P; ++j) {
+      const int k = i + j;
+      const double a1 = a0[k];
+      const double ma1 = kLumped ? ma[k] * a1 : ma[k];
+      const double ka = (s0a[k] - c.cm1 * ma1) * c.inv_ck;
+      const double uk = up[k] + c.bu * a1;
+      const double vk = vp[k] + c.gv * a1;
+      u[k] = uk;
+      v[k] = vk;
+      a[k] = a1;
+      ku[k] += c.dt * kv[k] + c.c_up * ka;
+      kv[k] += c.c_vp * ka;
+      r[k] = (c.al * r[k] - ma1) * c.inv_1pal;
+      finite[j] += 0.0 * uk + 0.0 * vk;
+    }
+  }
+  for (; i < n; ++i) {
+    const double a1 = a0[i];
+    const double ma1 = kLumped ? ma[i] * a1 : ma[i];
+    const double ka = (s0a[i] - c.cm1 * ma1) * c.inv_ck;
+    u[i] = up[i] + c.bu * a1;
+    v[i] = vp[i] + c.gv * a1;
+    a[i] = a1;
+    ku[i] += c.dt * kv[i] + c.c_up * ka;
+    kv[i] += c.c_vp * ka;
+    r[i] = (c.al * r[i] - ma1) * c.inv_1pal;
+    finite[0] += 0.0 * u[i] + 0.0 * v[i];
+  }
+  double sum = 0.0;
+  for (int j = 0; j < P; ++j) sum += finite[j];
+  return sum;
+}
+
+void predict(const StepPass& p) {
+  if (p.lumped) {
+    predict_loop<true>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base, p.a0);
+  } else {
+    predict_loop<false>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base, p.a0);
+  }
+}
+
+double correct(const StepPass& p) {
+  return p.lumped ? correct_loop<true>(p.n, p, p.a0, p.up, p.vp, p.base, p.mass, p.u, p.v, p.a, p.ku, p.kv, p.r)
+                  : correct_loop<false>(p.n, p, p.a0, p.up, p.vp, p.base, p.mass, p.u, p.v, p.a, p.ku, p.kv, p.r);
+}
+
+}  // namespace
+
+const Kernels& kernels() {
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes, &lane_solve, &predict, &correct};
+  return k;
+}
+
+}  // namespace pantosim::simd::PANTOSIM_SIMD_NAMESPACE
