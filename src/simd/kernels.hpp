@@ -45,6 +45,9 @@ struct Kernels {
   /// (in base) advances ku, kv; r <- (alpha r - M a1) / (1 + alpha). Returns a sum that is
   /// finite if and only if every new u and v is.
   double (*correct)(const StepPass& p);
+  /// correct, then at once predict for the next step on the new state (lumped mass only); the
+  /// caller adds the sparse changes of r made after the corrector to base and a0 (times alpha).
+  double (*correct_predict)(const StepPass& p);
 };
 
 /// The variant for this processor: the widest one it supports, unless the environment

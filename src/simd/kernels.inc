@@ -190,6 +190,84 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0, const
   return sum;
 }
 
+// correct_loop<true>, then at once the next step's predict_loop<true> on the new state (one
+// pass over memory instead of two). The caller adds the sparse changes of r made after the
+// corrector to base and a0.
+double correct_predict_loop(int n, const StepPass& c, double* __restrict a0, double* __restrict up,
+                            double* __restrict vp, double* __restrict base, const double* __restrict m,
+                            double* __restrict u, double* __restrict v, double* __restrict a,
+                            double* __restrict ku, double* __restrict kv, double* __restrict r) {
+  constexpr int P = kLanes;
+  double finite[P];
+  for (int j = 0; j < P; ++j) finite[j] = 0.0;
+  // Blocks of P with the partial sums indexed by the inner loop, as in correct_loop, so that
+  // the loop is vectorised; then the remainder.
+  int i = 0;
+  for (; i + P <= n; i += P) {
+    for (int j = 0; j < P; ++j) {
+      const int k = i + j;
+      const double a1 = a0[k];
+      const double ma1 = m[k] * a1;
+      const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
+      const double uk = up[k] + c.bu * a1;
+      const double vk = vp[k] + c.gv * a1;
+      u[k] = uk;
+      v[k] = vk;
+      a[k] = a1;
+      const double kvk = kv[k];
+      const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
+      const double kvn = kvk + c.c_vp * ka;
+      ku[k] = kuk;
+      kv[k] = kvn;
+      const double rk = (c.al * r[k] - ma1) * c.inv_1pal;
+      r[k] = rk;
+      // Next step's predictors.
+      const double vpk = vk + c.cvel * a1;
+      up[k] = uk + c.dt * vk + c.cu * a1;
+      vp[k] = vpk;
+      const double bk = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * m[k] * vpk);
+      base[k] = bk;
+      a0[k] = bk;
+      finite[j] += 0.0 * uk + 0.0 * vk;
+    }
+  }
+  for (; i < n; ++i) {
+    {
+      const int k = i;
+      const double a1 = a0[k];
+      const double ma1 = m[k] * a1;
+      const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
+      const double uk = up[k] + c.bu * a1;
+      const double vk = vp[k] + c.gv * a1;
+      u[k] = uk;
+      v[k] = vk;
+      a[k] = a1;
+      const double kvk = kv[k];
+      const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
+      const double kvn = kvk + c.c_vp * ka;
+      ku[k] = kuk;
+      kv[k] = kvn;
+      const double rk = (c.al * r[k] - ma1) * c.inv_1pal;
+      r[k] = rk;
+      // Next step's predictors.
+      const double vpk = vk + c.cvel * a1;
+      up[k] = uk + c.dt * vk + c.cu * a1;
+      vp[k] = vpk;
+      const double bk = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * m[k] * vpk);
+      base[k] = bk;
+      a0[k] = bk;
+      finite[0] += 0.0 * uk + 0.0 * vk;
+    }
+  }
+  double sum = 0.0;
+  for (int j = 0; j < P; ++j) sum += finite[j];
+  return sum;
+}
+
+double correct_predict(const StepPass& p) {
+  return correct_predict_loop(p.n, p, p.a0, p.up, p.vp, p.base, p.mass, p.u, p.v, p.a, p.ku, p.kv, p.r);
+}
+
 void predict(const StepPass& p) {
   if (p.lumped) {
     predict_loop<true>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base, p.a0);
@@ -206,7 +284,7 @@ double correct(const StepPass& p) {
 }  // namespace
 
 const Kernels& kernels() {
-  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes, &lane_solve, &predict, &correct};
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes, &lane_solve, &predict, &correct, &correct_predict};
   return k;
 }
 

@@ -469,22 +469,24 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   sc.base = base;
   sc.a0 = d.a0.data();
   double* a0 = sc.a0;
-  if (d.step_index % kStiffnessResync == 0) {
-    for (int i = 0; i < n; ++i) {
-      up[i] = u[i] + dt * v[i] + sc.cu * a[i];
-      vp[i] = v[i] + sc.cvel * a[i];
+  if (d.lumped) sc.mass = d.mass.diagonal_entries().data();
+  if (!d.predicted) {
+    if (d.step_index % kStiffnessResync == 0) {
+      for (int i = 0; i < n; ++i) {
+        up[i] = u[i] + dt * v[i] + sc.cu * a[i];
+        vp[i] = v[i] + sc.cvel * a[i];
+      }
+      d.stiffness_rows.multiply(up, sc.ku);
+      d.stiffness_rows.multiply(vp, sc.kv);
     }
-    d.stiffness_rows.multiply(up, sc.ku);
-    d.stiffness_rows.multiply(vp, sc.kv);
+    if (!d.lumped) {
+      for (int i = 0; i < n; ++i) vp[i] = v[i] + sc.cvel * a[i];
+      d.mass.multiply(vp, rhs);
+      sc.mass = rhs;
+    }
+    kernels.predict(sc);
   }
-  if (d.lumped) {
-    sc.mass = d.mass.diagonal_entries().data();
-  } else {
-    for (int i = 0; i < n; ++i) vp[i] = v[i] + sc.cvel * a[i];
-    d.mass.multiply(vp, rhs);
-    sc.mass = rhs;
-  }
-  kernels.predict(sc);
+  d.predicted = false;
   if (al != 0.0) {
     for (int p = 0; p < P; ++p) {
       const FeContactPoint& c = d.contact[static_cast<size_t>(p)];
@@ -610,16 +612,29 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     d.mass.multiply(a0, rhs);
     sc.mass = rhs;
   }
-  const double finite = kernels.correct(sc);
+  // With a lumped mass the next step's predictors come out of the same pass, except before a
+  // step that makes the K0 products exact again (it needs u, v, a first).
+  const bool fuse = d.lumped && (d.step_index + 1) % kStiffnessResync != 0;
+  const double finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
+  d.predicted = fuse;
   double* r = d.internal.data();
+  // HHT: the contact loads in r; a fused predictor saw r without them, so base and a0 get
+  // alpha times the change.
+  const auto add_to_r = [&](int dof, double value) {
+    r[dof] += value;
+    if (fuse) {
+      base[dof] += al * value;
+      a0[dof] = base[dof];
+    }
+  };
   if (al != 0.0) {
     for (int p = 0; p < P; ++p) {
       const FeContactPoint& c0 = d.contact[static_cast<size_t>(p)];
       const FeContactPoint& c1 = d.next_contact[static_cast<size_t>(p)];
       for (int j = 0; j < 4; ++j) {
-        if (c1.dofs[static_cast<size_t>(j)] >= 0) r[c1.dofs[static_cast<size_t>(j)]] += d.z(num_states + p) * c1.shape[static_cast<size_t>(j)];
+        if (c1.dofs[static_cast<size_t>(j)] >= 0) add_to_r(c1.dofs[static_cast<size_t>(j)], d.z(num_states + p) * c1.shape[static_cast<size_t>(j)]);
         if (c0.dofs[static_cast<size_t>(j)] >= 0) {
-          r[c0.dofs[static_cast<size_t>(j)]] -= al / (1.0 + al) * d.contact_force(p) * c0.shape[static_cast<size_t>(j)];
+          add_to_r(c0.dofs[static_cast<size_t>(j)], -al / (1.0 + al) * d.contact_force(p) * c0.shape[static_cast<size_t>(j)]);
         }
       }
     }

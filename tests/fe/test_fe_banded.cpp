@@ -96,5 +96,68 @@ TEST(FeBanded, PartitionedRejectsAnIndefiniteMatrix) {
   }
 }
 
+// Droppers going slack change S by c g g^T, g = e_upper - e_lower: the low-rank solver must
+// give the solution of the updated matrix, for full and local right-hand sides, with terms
+// whose ends are fixed (-1), zero coefficients (skipped) and terms replaced between solves.
+TEST(FeBanded, UpdatedSolverMatchesTheUpdatedMatrix) {
+  std::mt19937 generator(11);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const int n = 3000;
+  const int b = 5;
+  const BandedMatrix a = mass_dominated_band(n, b, generator);
+  BandedUpdatedSolver solver;
+  ASSERT_TRUE(solver.factor(a));
+  const std::vector<std::vector<int>> uppers{{100, 1500, 2995, 40}, {7, 2000}};
+  const std::vector<std::vector<int>> lowers{{103, 1502, -1, 41}, {-1, 2003}};
+  const std::vector<std::vector<double>> coefficients{{-0.3, -0.4, 0.3, 0.0}, {-0.2, 0.7}};
+  for (size_t set = 0; set < uppers.size(); ++set) {
+    ASSERT_TRUE(solver.set_updates(uppers[set], lowers[set], coefficients[set]));
+    BandedMatrix updated = a;
+    int terms = 0;
+    for (size_t k = 0; k < uppers[set].size(); ++k) {
+      const double c = coefficients[set][k];
+      if (c == 0.0) continue;
+      ++terms;
+      const int up = uppers[set][k];
+      const int lo = lowers[set][k];
+      if (up >= 0) updated.add(up, up, c);
+      if (lo >= 0) updated.add(lo, lo, c);
+      if (up >= 0 && lo >= 0) updated.add(up, lo, -c);
+    }
+    EXPECT_EQ(solver.updates(), terms);
+    BandedLdlt direct;
+    ASSERT_TRUE(direct.factor(updated));
+    std::vector<double> r(static_cast<size_t>(n));
+    for (double& v : r) v = uniform(generator);
+    std::vector<double> x1 = r;
+    std::vector<double> x2 = r;
+    direct.solve(x1.data());
+    solver.solve(x2.data());
+    for (int i = 0; i < n; ++i) ASSERT_NEAR(x2[static_cast<size_t>(i)], x1[static_cast<size_t>(i)], 1e-12) << set << " row " << i;
+    // A local load next to an updated term.
+    const int idx[2] = {uppers[set][0] + 1, uppers[set][0] + 2};
+    const double val[2] = {1.0, -0.5};
+    std::vector<double> out(static_cast<size_t>(n), 0.0);
+    std::vector<double> work(static_cast<size_t>(n), 0.0);
+    std::vector<double> full(static_cast<size_t>(n), 0.0);
+    full[static_cast<size_t>(idx[0])] = val[0];
+    full[static_cast<size_t>(idx[1])] = val[1];
+    direct.solve(full.data());
+    int first = 0;
+    int last = -1;
+    solver.solve_local(idx, val, 2, 1e-14, out.data(), work.data(), first, last);
+    for (int i = 0; i < n; ++i) {
+      const double expected = full[static_cast<size_t>(i)];
+      if (i < first || i > last) {
+        EXPECT_EQ(out[static_cast<size_t>(i)], 0.0);
+        EXPECT_LE(std::abs(expected), 1e-13) << "truncated row " << i;
+      } else {
+        ASSERT_NEAR(out[static_cast<size_t>(i)], expected, 1e-13) << set << " row " << i;
+      }
+      EXPECT_EQ(work[static_cast<size_t>(i)], 0.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pantosim

@@ -97,6 +97,9 @@ struct FeSimulationData {
   // state after preparation).
   Eigen::VectorXd stiffness_up, stiffness_vp;
   Eigen::VectorXd up, vp, rhs_base, rhs, a0, scratch, work;  ///< step buffers
+  /// up, vp, rhs_base and a0 already hold the next step's predictors (computed in the
+  /// previous step's corrector pass); a test that changes u, v or a between steps must clear it.
+  bool predicted = false;
   std::vector<Eigen::VectorXd> response;  ///< per pantograph, S^{-1} n_p (local)
   std::vector<int> response_first, response_last;  ///< its written range
   std::vector<FeContactPoint> contact;      ///< per pantograph, at the current time
