@@ -310,7 +310,7 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
   const size_t ub = static_cast<size_t>(b);
   lane_lower_.assign(static_cast<size_t>(m + b) * ub * uP, 0.0);
   lane_inv_diag_.assign(static_cast<size_t>(m) * uP, 0.0);
-  lane_x_.assign(static_cast<size_t>(m) * uP, 0.0);
+  stored_x_.assign(static_cast<size_t>(m) * uP + static_cast<size_t>((P - 1) * b), 0.0);
   separator_x_.assign(static_cast<size_t>(ns), 0.0);
   schur_.assign(static_cast<size_t>(ns) * static_cast<size_t>(ns), 0.0);
   spike_unknown_.clear();
@@ -379,7 +379,7 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
       }
       if (last < first) continue;
       spike_unknown_.push_back(s);
-      spike_row_.push_back(start + first);
+      spike_row_.push_back(first * P + j);  // stored index of the first row; rows P apart
       spike_begin_.push_back(static_cast<int>(spike_values_.size()));
       spike_values_.insert(spike_values_.end(), spike_work_.begin() + first, spike_work_.begin() + last + 1);
     }
@@ -409,7 +409,7 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
       const bool in_separator = i >= separator_[static_cast<size_t>(block)] && i < separator_[static_cast<size_t>(block)] + b;
       const double v = a(i, g);
       if (in_separator || v == 0.0) continue;
-      coupling_row_.push_back(i);
+      coupling_row_.push_back(storage_index(i));
       coupling_value_.push_back(v);
     }
     coupling_begin_.push_back(static_cast<int>(coupling_row_.size()));
@@ -418,7 +418,25 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
   return true;
 }
 
+int BandedPartitionedLdlt::storage_index(int i) const {
+  if (!partitioned_) return i;
+  const int block = i / (rows_ + b_);
+  const int r = i % (rows_ + b_);
+  return r < rows_ ? r * lanes_ + block : rows_ * lanes_ + block * b_ + (r - rows_);
+}
+
 void BandedPartitionedLdlt::solve(double* x) const {
+  if (!partitioned_) {
+    whole_.solve(x);
+    return;
+  }
+  double* y = stored_x_.data();
+  for (int i = 0; i < n_; ++i) y[storage_index(i)] = x[i];
+  solve_stored(y);
+  for (int i = 0; i < n_; ++i) x[i] = y[storage_index(i)];
+}
+
+void BandedPartitionedLdlt::solve_stored(double* x) const {
   if (!partitioned_) {
     whole_.solve(x);
     return;
@@ -428,12 +446,9 @@ void BandedPartitionedLdlt::solve(double* x) const {
   const int b = b_;
   const int ns = (P - 1) * b;
   double* sx = separator_x_.data();
-  for (int s = 0; s < ns; ++s) sx[s] = x[separator_[static_cast<size_t>(s / b)] + s % b];
-  double* lx = lane_x_.data();
-  const auto* k = static_cast<const simd::Kernels*>(kernels_);
-  const int last = P - 1;
-  const int tail = count_[static_cast<size_t>(last)];  // rows of the last interior; the others have m
-  k->lane_solve(b, m, tail, m + b, lane_lower_.data(), lane_inv_diag_.data(), x, lx);
+  double* xs = x + static_cast<size_t>(m) * P;  // the separators, after the interleaved blocks
+  for (int s = 0; s < ns; ++s) sx[s] = xs[s];
+  static_cast<const simd::Kernels*>(kernels_)->lane_solve(b, m, lane_lower_.data(), lane_inv_diag_.data(), x);
   // Separators: (A_S - E^T G) x_S = f_S - E^T y, then x_I = y - G x_S.
   for (int s = 0; s < ns; ++s) {
     double v = sx[s];
@@ -453,13 +468,13 @@ void BandedPartitionedLdlt::solve(double* x) const {
     for (int t = s + 1; t < ns; ++t) v -= l[static_cast<size_t>(t) * ns + s] * sx[t];
     sx[s] = v / l[static_cast<size_t>(s) * ns + s];
   }
-  for (int s = 0; s < ns; ++s) x[separator_[static_cast<size_t>(s / b)] + s % b] = sx[s];
+  for (int s = 0; s < ns; ++s) xs[s] = sx[s];
   for (size_t k = 0; k + 1 < spike_begin_.size(); ++k) {
-    const double xs = sx[spike_unknown_[k]];
+    const double v = sx[spike_unknown_[k]];
     double* xr = x + spike_row_[k];
     const double* g = spike_values_.data() + spike_begin_[k];
     const int len = spike_begin_[k + 1] - spike_begin_[k];
-    for (int i = 0; i < len; ++i) xr[i] -= g[i] * xs;
+    for (int i = 0; i < len; ++i) xr[static_cast<size_t>(i) * P] -= g[i] * v;
   }
 }
 
@@ -485,6 +500,9 @@ void BandedUpdatedSolver::reserve(int terms, long rows) {
   z_first_.reserve(t);
   z_begin_.reserve(t + 1);
   z_values_.reserve(static_cast<size_t>(std::max(rows, 0L)));
+  z_stored_.reserve(static_cast<size_t>(std::max(rows, 0L)));
+  term_upper_stored_.reserve(t);
+  term_lower_stored_.reserve(t);
   h_.reserve(t * t);
   h_pivot_.reserve(t);
   w_.reserve(t);
@@ -502,9 +520,18 @@ bool BandedUpdatedSolver::set_updates(const std::vector<int>& upper, const std::
     term_coefficient_.push_back(coefficient[k]);
   }
   const int r = updates();
+  term_upper_stored_.clear();
+  term_lower_stored_.clear();
+  for (int k = 0; k < r; ++k) {
+    const int iu = term_upper_[static_cast<size_t>(k)];
+    const int il = term_lower_[static_cast<size_t>(k)];
+    term_upper_stored_.push_back(iu >= 0 ? full_.storage_index(iu) : -1);
+    term_lower_stored_.push_back(il >= 0 ? full_.storage_index(il) : -1);
+  }
   z_first_.clear();
   z_begin_.assign(1, 0);
   z_values_.clear();
+  z_stored_.clear();
   for (int k = 0; k < r; ++k) {
     int idx[2];
     double val[2];
@@ -522,6 +549,7 @@ bool BandedUpdatedSolver::set_updates(const std::vector<int>& upper, const std::
     local_.solve_local(idx, val, count, tolerance_, column_.data(), scratch_.data(), first, last);
     z_first_.push_back(first);
     z_values_.insert(z_values_.end(), column_.begin() + first, column_.begin() + last + 1);
+    for (int i = first; i <= last; ++i) z_stored_.push_back(full_.storage_index(i));
     z_begin_.push_back(static_cast<int>(z_values_.size()));
     std::fill(column_.begin() + first, column_.begin() + last + 1, 0.0);
   }
@@ -563,14 +591,14 @@ bool BandedUpdatedSolver::set_updates(const std::vector<int>& upper, const std::
   return true;
 }
 
-void BandedUpdatedSolver::correct(double* y, int* first, int* last) const {
+void BandedUpdatedSolver::correct(double* y, bool stored, int* first, int* last) const {
   const int r = updates();
   if (r == 0) return;
   const size_t ur = static_cast<size_t>(r);
   double* w = w_.data();
   for (int k = 0; k < r; ++k) {
-    const int iu = term_upper_[static_cast<size_t>(k)];
-    const int il = term_lower_[static_cast<size_t>(k)];
+    const int iu = (stored ? term_upper_stored_ : term_upper_)[static_cast<size_t>(k)];
+    const int il = (stored ? term_lower_stored_ : term_lower_)[static_cast<size_t>(k)];
     w[k] = (iu >= 0 ? y[iu] : 0.0) - (il >= 0 ? y[il] : 0.0);
   }
   // w <- H^{-1} w: row swaps in the factorisation's order, then the two triangles.
@@ -591,7 +619,12 @@ void BandedUpdatedSolver::correct(double* y, int* first, int* last) const {
     const int f = z_first_[static_cast<size_t>(k)];
     const double* z = z_values_.data() + z_begin_[static_cast<size_t>(k)];
     const int len = z_begin_[static_cast<size_t>(k) + 1] - z_begin_[static_cast<size_t>(k)];
-    for (int i = 0; i < len; ++i) y[f + i] -= z[i] * wk;
+    if (stored) {
+      const int* at = z_stored_.data() + z_begin_[static_cast<size_t>(k)];
+      for (int i = 0; i < len; ++i) y[at[i]] -= z[i] * wk;
+    } else {
+      for (int i = 0; i < len; ++i) y[f + i] -= z[i] * wk;
+    }
     if (first != nullptr && len > 0) {
       *first = std::min(*first, f);
       *last = std::max(*last, f + len - 1);
@@ -601,14 +634,19 @@ void BandedUpdatedSolver::correct(double* y, int* first, int* last) const {
 
 void BandedUpdatedSolver::solve(double* x) const {
   full_.solve(x);
-  correct(x, nullptr, nullptr);
+  correct(x, false, nullptr, nullptr);
+}
+
+void BandedUpdatedSolver::solve_stored(double* x) const {
+  full_.solve_stored(x);
+  correct(x, true, nullptr, nullptr);
 }
 
 void BandedUpdatedSolver::solve_local(const int* rhs_index, const double* rhs_value, int count, double tol,
                                       double* out, double* work, int& first, int& last) const {
   local_.solve_local(rhs_index, rhs_value, count, tol, out, work, first, last);
   if (last < first) return;
-  correct(out, &first, &last);
+  correct(out, false, &first, &last);
 }
 
 }  // namespace pantosim

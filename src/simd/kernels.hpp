@@ -31,13 +31,10 @@ struct Kernels {
   const char* name;   ///< "baseline", "avx2" or "avx512"
   int lanes;          ///< independent band systems solved together by lane_solve
   /// x <- A^{-1} x for `lanes` independent unit-lower LDL^T factors of the same size and
-  /// half-bandwidth b (BandedPartitionedLdlt in fe_banded.cpp). x in the natural layout: lane j's
-  /// row r at x[j stride + r], for r < rows, except the last lane, which has `tail` rows (and
-  /// is padded with zeros). The factors are interleaved: L(r, r - b + t) of lane j at
-  /// lower[(r b + t) lanes + j], with `rows + b` rows of `lower` (the last b zero), 1/D at
-  /// inv_diag[r lanes + j]. `lane` is scratch of rows x lanes (the solve runs there).
-  void (*lane_solve)(int b, int rows, int tail, int stride, const double* lower, const double* inv_diag,
-                     double* x, double* lane);
+  /// half-bandwidth b, in the lane layout of BandedPartitionedLdlt (fe_banded.hpp): row r of
+  /// lane j at x[r lanes + j]; L(r, r - b + t) at lower[(r b + t) lanes + j], with `rows + b`
+  /// rows of `lower` (the last b zero); 1/D at inv_diag[r lanes + j].
+  void (*lane_solve)(int b, int rows, const double* lower, const double* inv_diag, double* x);
   /// Predictors up, vp and base = alpha r0 - (1+alpha)(K0 up + bR K0 vp + aR M vp), copied
   /// into a0.
   void (*predict)(const StepPass& p);

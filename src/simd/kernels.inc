@@ -91,39 +91,18 @@ void solve_generic(int b, int rows, const double* __restrict lower, const double
   }
 }
 
-// Natural layout (lane j's row r at x[j stride + r]; the last lane has `tail` rows) to the lane
-// layout (lane[r lanes + j], the last lane padded with zeros), the solve, and back.
-void lane_solve(int b, int rows, int tail, int stride, const double* lower, const double* inv_diag,
-                double* __restrict x, double* __restrict lane) {
-  constexpr int P = kLanes;
-  for (int r = 0; r < tail; ++r) {
-    double* out = lane + static_cast<long>(r) * P;
-    for (int j = 0; j < P; ++j) out[j] = x[static_cast<long>(j) * stride + r];
-  }
-  for (int r = tail; r < rows; ++r) {
-    double* out = lane + static_cast<long>(r) * P;
-    for (int j = 0; j < P - 1; ++j) out[j] = x[static_cast<long>(j) * stride + r];
-    out[P - 1] = 0.0;
-  }
+void lane_solve(int b, int rows, const double* lower, const double* inv_diag, double* x) {
   switch (b) {
-    case 1: solve_fixed<1>(rows, lower, inv_diag, lane); break;
-    case 2: solve_fixed<2>(rows, lower, inv_diag, lane); break;
-    case 3: solve_fixed<3>(rows, lower, inv_diag, lane); break;
-    case 4: solve_fixed<4>(rows, lower, inv_diag, lane); break;
-    case 5: solve_fixed<5>(rows, lower, inv_diag, lane); break;
-    case 6: solve_fixed<6>(rows, lower, inv_diag, lane); break;
-    case 7: solve_fixed<7>(rows, lower, inv_diag, lane); break;
-    case 8: solve_fixed<8>(rows, lower, inv_diag, lane); break;
-    case 9: solve_fixed<9>(rows, lower, inv_diag, lane); break;
-    default: solve_generic(b, rows, lower, inv_diag, lane); break;
-  }
-  for (int r = 0; r < tail; ++r) {
-    const double* in = lane + static_cast<long>(r) * P;
-    for (int j = 0; j < P; ++j) x[static_cast<long>(j) * stride + r] = in[j];
-  }
-  for (int r = tail; r < rows; ++r) {
-    const double* in = lane + static_cast<long>(r) * P;
-    for (int j = 0; j < P - 1; ++j) x[static_cast<long>(j) * stride + r] = in[j];
+    case 1: solve_fixed<1>(rows, lower, inv_diag, x); break;
+    case 2: solve_fixed<2>(rows, lower, inv_diag, x); break;
+    case 3: solve_fixed<3>(rows, lower, inv_diag, x); break;
+    case 4: solve_fixed<4>(rows, lower, inv_diag, x); break;
+    case 5: solve_fixed<5>(rows, lower, inv_diag, x); break;
+    case 6: solve_fixed<6>(rows, lower, inv_diag, x); break;
+    case 7: solve_fixed<7>(rows, lower, inv_diag, x); break;
+    case 8: solve_fixed<8>(rows, lower, inv_diag, x); break;
+    case 9: solve_fixed<9>(rows, lower, inv_diag, x); break;
+    default: solve_generic(b, rows, lower, inv_diag, x); break;
   }
 }
 

@@ -25,7 +25,7 @@ namespace pantosim {
 namespace {
 
 constexpr double kLocalTolerance = 1e-14;  // relative truncation of the local responses
-constexpr long kStiffnessResync = 64;       // steps between exact products K0 up, K0 vp
+constexpr long kStiffnessResync = 256;      // steps between exact products K0 up, K0 vp
 
 
 double at(const Eigen::VectorXd& x, int dof) { return dof < 0 ? 0.0 : x(dof); }
@@ -41,9 +41,11 @@ void mass_times(const FeSimulationData& d, const double* x, double* y) {
 }
 
 // The contact point of pantograph p at position x: the contact wire under it (the lowest one
-// where several overlap, by the predicted displacement `u`), its element and shape functions.
-void locate_contact(const FeModel& model, const Eigen::VectorXd& static_displacement,
-                    const Eigen::VectorXd& u, double x, double reference, FeContactPoint& c) {
+// where several overlap, by the predicted displacement `u`, stored), its element and shape
+// functions.
+void locate_contact(const FeModel& model, const FeSimulationData& d, const Eigen::VectorXd& u, double x,
+                    double reference, FeContactPoint& c) {
+  const Eigen::VectorXd& static_displacement = d.static_displacement;
   c.wire = -1;
   double lowest = std::numeric_limits<double>::infinity();
   for (int w : model.contact_wires) {
@@ -56,7 +58,7 @@ void locate_contact(const FeModel& model, const Eigen::VectorXd& static_displace
     double y = 0.0;
     double ys = model.catenary.wires[static_cast<size_t>(w)].height;
     for (int j = 0; j < 4; ++j) {
-      y += n[static_cast<size_t>(j)] * at(u, e.dofs[static_cast<size_t>(j)]);
+      y += n[static_cast<size_t>(j)] * at(u, d.stored(e.dofs[static_cast<size_t>(j)]));
       ys += n[static_cast<size_t>(j)] * at(static_displacement, e.dofs[static_cast<size_t>(j)]);
     }
     if (ys + y < lowest) {
@@ -64,6 +66,7 @@ void locate_contact(const FeModel& model, const Eigen::VectorXd& static_displace
       c.wire = w;
       c.element = k;
       c.dofs = e.dofs;
+      for (int j = 0; j < 4; ++j) c.stored[static_cast<size_t>(j)] = d.stored(e.dofs[static_cast<size_t>(j)]);
       c.shape = n;
       c.static_offset = ys - reference;
     }
@@ -75,20 +78,45 @@ void locate_contact(const FeModel& model, const Eigen::VectorXd& static_displace
     c.static_offset = model.catenary.wires[static_cast<size_t>(w)].height - reference;
     c.element = -1;
     c.dofs = {-1, -1, -1, -1};
+    c.stored = {-1, -1, -1, -1};
     c.shape = {0.0, 0.0, 0.0, 0.0};
   }
 }
 
+// A stored vector at the contact point.
 double contact_value(const FeContactPoint& c, const Eigen::VectorXd& x) {
+  double s = 0.0;
+  for (int j = 0; j < 4; ++j) s += c.shape[static_cast<size_t>(j)] * at(x, c.stored[static_cast<size_t>(j)]);
+  return s;
+}
+
+// A vector in model DOF order (a local response) at the contact point.
+double contact_response(const FeContactPoint& c, const Eigen::VectorXd& x) {
   double s = 0.0;
   for (int j = 0; j < 4; ++j) s += c.shape[static_cast<size_t>(j)] * at(x, c.dofs[static_cast<size_t>(j)]);
   return s;
 }
 
+// K0 x for a stored x into a stored y, through the model-order product.
+void stiffness_times(FeSimulationData& d, const double* x, double* y) {
+  const int n = static_cast<int>(d.storage.size());
+  for (int i = 0; i < n; ++i) d.natural_in(i) = x[d.storage[static_cast<size_t>(i)]];
+  d.stiffness_rows.multiply(d.natural_in.data(), d.natural_out.data());
+  for (int i = 0; i < n; ++i) y[d.storage[static_cast<size_t>(i)]] = d.natural_out(i);
+}
+
+// M x (consistent mass) for a stored x into a stored y.
+void consistent_mass_times(FeSimulationData& d, const double* x, double* y) {
+  const int n = static_cast<int>(d.storage.size());
+  for (int i = 0; i < n; ++i) d.natural_in(i) = x[d.storage[static_cast<size_t>(i)]];
+  d.mass.multiply(d.natural_in.data(), d.natural_out.data());
+  for (int i = 0; i < n; ++i) y[d.storage[static_cast<size_t>(i)]] = d.natural_out(i);
+}
+
 // Dropper correction c_d(u) = f(e) - f(e0) - k (e - e0), e = e0 + u_upper - u_lower, for the
 // state `slack` (f = kc e while slack, k e while taut).
 double dropper_correction(const FeSimulationData& d, size_t i, const Eigen::VectorXd& u, bool slack) {
-  const double delta = at(u, d.dropper_upper[i]) - at(u, d.dropper_lower[i]);
+  const double delta = at(u, d.dropper_upper_stored[i]) - at(u, d.dropper_lower_stored[i]);
   const double e = d.dropper_e0[i] + delta;
   const double f = (slack ? d.dropper_kc[i] : d.dropper_k[i]) * e;
   return f - d.dropper_f0[i] - d.dropper_k[i] * delta;
@@ -139,7 +167,7 @@ void observe(const FeModel& model, const std::vector<MovingPantograph>& pantogra
         double y = 0.0;
         if (e >= 0) {
           const FeElement& el = model.elements[static_cast<size_t>(e)];
-          for (int j = 0; j < 4; ++j) y += d.snapshot_shape[w][k][static_cast<size_t>(j)] * at(d.u, el.dofs[static_cast<size_t>(j)]);
+          for (int j = 0; j < 4; ++j) y += d.snapshot_shape[w][k][static_cast<size_t>(j)] * at(d.u, d.stored(el.dofs[static_cast<size_t>(j)]));
         }
         s.wire_displacement[w][k] = y;
       }
@@ -295,6 +323,18 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
                           "and support stiffnesses)");
   }
   ++d.statistics.factorizations;
+  // The stored order of the state vectors: the solver's.
+  const int n = model.num_dofs;
+  const int stored_size = d.solver.storage_size();
+  d.storage.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) d.storage[static_cast<size_t>(i)] = d.solver.storage_index(i);
+  d.mass_diagonal = Eigen::VectorXd::Zero(stored_size);
+  for (int i = 0; i < n; ++i) d.mass_diagonal(d.stored(i)) = d.mass.diagonal(i);
+  d.natural_in = d.natural_out = Eigen::VectorXd::Zero(n);
+  for (size_t i = 0; i < D; ++i) {
+    d.dropper_upper_stored.push_back(d.stored(d.dropper_upper[i]));
+    d.dropper_lower_stored.push_back(d.stored(d.dropper_lower[i]));
+  }
   // Room for every dropper slack at once with long responses, so that fe_step() does not allocate.
   d.solver.reserve(static_cast<int>(D), 512L * static_cast<long>(D));
   d.update_coefficient.assign(D, 0.0);
@@ -302,7 +342,6 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
 
   // Pantographs.
   const int P = static_cast<int>(pantographs.size());
-  const int n = model.num_dofs;
   d.offsets.resize(P);
   int num_states = 0;
   for (int p = 0; p < P; ++p) {
@@ -312,8 +351,9 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
   }
   d.panto_state = Eigen::VectorXd::Zero(num_states);
   d.panto_rate = Eigen::VectorXd::Zero(num_states);
-  d.u = d.v = d.a = d.internal = d.stiffness_up = d.stiffness_vp = Eigen::VectorXd::Zero(n);
-  d.up = d.vp = d.rhs_base = d.rhs = d.a0 = d.work = Eigen::VectorXd::Zero(n);
+  d.u = d.v = d.a = d.internal = d.stiffness_up = d.stiffness_vp = Eigen::VectorXd::Zero(stored_size);
+  d.up = d.vp = d.rhs_base = d.rhs = d.a0 = Eigen::VectorXd::Zero(stored_size);
+  d.work = Eigen::VectorXd::Zero(n);
   d.scratch = Eigen::VectorXd::Zero(std::max(n, num_states));
   d.response.assign(static_cast<size_t>(P), Eigen::VectorXd::Zero(n));
   d.response_first.assign(static_cast<size_t>(P), 0);
@@ -339,7 +379,7 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
     }
     const FeWireMesh& m = model.wires[static_cast<size_t>(wire)];
     d.reference_height.push_back(statics.height(model, wire, std::clamp(x0, m.start, m.end)));
-    locate_contact(model, d.static_displacement, d.u, x0, d.reference_height.back(), d.contact[static_cast<size_t>(p)]);
+    locate_contact(model, d, d.u, x0, d.reference_height.back(), d.contact[static_cast<size_t>(p)]);
     const Pantograph& panto = *pantographs[static_cast<size_t>(p)].dynamics;
     const int off = d.state_offset[static_cast<size_t>(p)];
     const std::span<double> state(d.panto_state.data() + off, static_cast<size_t>(panto.num_states()));
@@ -351,11 +391,12 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
   // Consistent initial acceleration: M a = sum_p F_p n_p (the wire is at rest in statics).
   {
     bool loaded = false;
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(n);  // model order
     for (int p = 0; p < P; ++p) {
       const FeContactPoint& c = d.contact[static_cast<size_t>(p)];
       for (int j = 0; j < 4; ++j) {
         if (c.dofs[static_cast<size_t>(j)] >= 0) {
-          d.a(c.dofs[static_cast<size_t>(j)]) += d.contact_force(p) * c.shape[static_cast<size_t>(j)];
+          a(c.dofs[static_cast<size_t>(j)]) += d.contact_force(p) * c.shape[static_cast<size_t>(j)];
           loaded = true;
         }
       }
@@ -363,11 +404,13 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
     if (loaded) {
       BandedLdlt mass_factor;
       if (!mass_factor.factor(d.mass)) throw SimulationError("the FE mass matrix is not positive definite");
-      d.internal = d.a;  // f0, for r = f0 - M a0 below
-      mass_factor.solve(d.a.data());
+      Eigen::VectorXd internal = a;  // f0, for r = f0 - M a0 below
+      mass_factor.solve(a.data());
       Eigen::VectorXd ma(n);
-      mass_times(d, d.a.data(), ma.data());
-      d.internal -= ma;  // zero up to round-off: r(0) = 0 at statics
+      mass_times(d, a.data(), ma.data());
+      internal -= ma;  // zero up to round-off: r(0) = 0 at statics
+      d.set_natural(d.a, a);
+      d.set_natural(d.internal, internal);
     }
   }
 
@@ -407,7 +450,7 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
         break;
       }
     }
-    d.support_dof.push_back(dof);
+    d.support_dof.push_back(d.stored(dof));
     r.support_uplift.emplace_back().reserve(num_samples);
   }
   r.snapshots.resize(d.snapshot_steps.size());
@@ -420,8 +463,18 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
 }
 
 
+Eigen::VectorXd FeSimulationData::natural(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(storage.size()));
+  for (size_t i = 0; i < storage.size(); ++i) out(static_cast<Eigen::Index>(i)) = x(storage[i]);
+  return out;
+}
+
+void FeSimulationData::set_natural(Eigen::VectorXd& x, const Eigen::VectorXd& values) const {
+  for (size_t i = 0; i < storage.size(); ++i) x(storage[i]) = values(static_cast<Eigen::Index>(i));
+}
+
 void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantographs, FeSimulationData& d) {
-  const int n = model.num_dofs;
+  const int n = static_cast<int>(d.u.size());  // stored size
   const int P = static_cast<int>(pantographs.size());
   const int num_states = static_cast<int>(d.panto_state.size());
   const double dt = d.time_step;
@@ -469,19 +522,19 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   sc.base = base;
   sc.a0 = d.a0.data();
   double* a0 = sc.a0;
-  if (d.lumped) sc.mass = d.mass.diagonal_entries().data();
+  if (d.lumped) sc.mass = d.mass_diagonal.data();
   if (!d.predicted) {
     if (d.step_index % kStiffnessResync == 0) {
       for (int i = 0; i < n; ++i) {
         up[i] = u[i] + dt * v[i] + sc.cu * a[i];
         vp[i] = v[i] + sc.cvel * a[i];
       }
-      d.stiffness_rows.multiply(up, sc.ku);
-      d.stiffness_rows.multiply(vp, sc.kv);
+      stiffness_times(d, up, sc.ku);
+      stiffness_times(d, vp, sc.kv);
     }
     if (!d.lumped) {
       for (int i = 0; i < n; ++i) vp[i] = v[i] + sc.cvel * a[i];
-      d.mass.multiply(vp, rhs);
+      consistent_mass_times(d, vp, rhs);
       sc.mass = rhs;
     }
     kernels.predict(sc);
@@ -491,7 +544,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     for (int p = 0; p < P; ++p) {
       const FeContactPoint& c = d.contact[static_cast<size_t>(p)];
       for (int j = 0; j < 4; ++j) {
-        const int dof = c.dofs[static_cast<size_t>(j)];
+        const int dof = c.stored[static_cast<size_t>(j)];
         if (dof < 0) continue;
         base[dof] -= al * d.contact_force(p) * c.shape[static_cast<size_t>(j)];
         a0[dof] = base[dof];
@@ -501,7 +554,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   // Contact points at the end of the step.
   const double leading = d.start_position + d.speed * t1;
   for (int p = 0; p < P; ++p) {
-    locate_contact(model, d.static_displacement, d.up, leading - d.offsets(p),
+    locate_contact(model, d, d.up, leading - d.offsets(p),
                    d.reference_height[static_cast<size_t>(p)], d.next_contact[static_cast<size_t>(p)]);
   }
 
@@ -515,10 +568,10 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     for (size_t k = 0; k < D; ++k) {
       const double c = dropper_correction(d, k, d.up, d.trial_slack[k] != 0);
       if (c == 0.0) continue;
-      if (d.dropper_upper[k] >= 0) d.a0(d.dropper_upper[k]) -= (1.0 + al) * c;
-      if (d.dropper_lower[k] >= 0) d.a0(d.dropper_lower[k]) += (1.0 + al) * c;
+      if (d.dropper_upper_stored[k] >= 0) a0[d.dropper_upper_stored[k]] -= (1.0 + al) * c;
+      if (d.dropper_lower_stored[k] >= 0) a0[d.dropper_lower_stored[k]] += (1.0 + al) * c;
     }
-    d.solver.solve(a0);
+    d.solver.solve_stored(a0);
     ++d.statistics.solves;
     // Local responses to unit contact loads and the compliance between contact points.
     for (int p = 0; p < P; ++p) {
@@ -541,7 +594,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     }
     for (int p = 0; p < P; ++p) {
       for (int q = 0; q < P; ++q) {
-        d.compliance(p, q) = contact_value(d.next_contact[static_cast<size_t>(p)], d.response[static_cast<size_t>(q)]);
+        d.compliance(p, q) = contact_response(d.next_contact[static_cast<size_t>(p)], d.response[static_cast<size_t>(q)]);
       }
     }
     // Contact unknowns, from an explicit predictor.
@@ -558,9 +611,10 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       for (int side = 0; side < 2; ++side) {
         const int dof = side == 0 ? d.dropper_upper[k] : d.dropper_lower[k];
         if (dof < 0) continue;
-        double acc = d.a0(dof);
+        const int at_dof = side == 0 ? d.dropper_upper_stored[k] : d.dropper_lower_stored[k];
+        double acc = a0[at_dof];
         for (int p = 0; p < P; ++p) acc += (1.0 + al) * d.z(num_states + p) * d.response[static_cast<size_t>(p)](dof);
-        const double disp = up[dof] + be * dt * dt * acc;
+        const double disp = up[at_dof] + be * dt * dt * acc;
         delta += side == 0 ? disp : -disp;
       }
       const unsigned char s = d.dropper_e0[k] + delta < 0.0 ? 1 : 0;
@@ -585,7 +639,9 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   for (int p = 0; p < P; ++p) {
     const double f = (1.0 + al) * d.z(num_states + p);
     const double* s = d.response[static_cast<size_t>(p)].data();
-    for (int i = d.response_first[static_cast<size_t>(p)]; i <= d.response_last[static_cast<size_t>(p)]; ++i) a0[i] += f * s[i];
+    for (int i = d.response_first[static_cast<size_t>(p)]; i <= d.response_last[static_cast<size_t>(p)]; ++i) {
+      a0[d.storage[static_cast<size_t>(i)]] += f * s[i];
+    }
   }
   // S0 a1 = rhs - (S - S0) a1: rhs_base plus the sparse parts of the solved right-hand side
   // (slack corrections, contact loads) minus the slack droppers' change of S. Then
@@ -593,8 +649,8 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   const double slack_scale = (1.0 + al) * be * dt * dt;
   for (size_t k = 0; k < D; ++k) {
     const bool s = d.factored_slack[k] != 0;
-    const int iu = d.dropper_upper[k];
-    const int il = d.dropper_lower[k];
+    const int iu = d.dropper_upper_stored[k];
+    const int il = d.dropper_lower_stored[k];
     const double c = (1.0 + al) * dropper_correction(d, k, d.up, s);
     double change = 0.0;
     if (s) change = slack_scale * (d.dropper_kc[k] - d.dropper_k[k]) * ((iu >= 0 ? a0[iu] : 0.0) - (il >= 0 ? a0[il] : 0.0));
@@ -604,12 +660,12 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   for (int p = 0; p < P; ++p) {
     const FeContactPoint& c = d.next_contact[static_cast<size_t>(p)];
     for (int j = 0; j < 4; ++j) {
-      const int dof = c.dofs[static_cast<size_t>(j)];
+      const int dof = c.stored[static_cast<size_t>(j)];
       if (dof >= 0) base[dof] += (1.0 + al) * d.z(num_states + p) * c.shape[static_cast<size_t>(j)];
     }
   }
   if (!d.lumped) {
-    d.mass.multiply(a0, rhs);
+    consistent_mass_times(d, a0, rhs);
     sc.mass = rhs;
   }
   // With a lumped mass the next step's predictors come out of the same pass, except before a
@@ -632,9 +688,9 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       const FeContactPoint& c0 = d.contact[static_cast<size_t>(p)];
       const FeContactPoint& c1 = d.next_contact[static_cast<size_t>(p)];
       for (int j = 0; j < 4; ++j) {
-        if (c1.dofs[static_cast<size_t>(j)] >= 0) add_to_r(c1.dofs[static_cast<size_t>(j)], d.z(num_states + p) * c1.shape[static_cast<size_t>(j)]);
-        if (c0.dofs[static_cast<size_t>(j)] >= 0) {
-          add_to_r(c0.dofs[static_cast<size_t>(j)], -al / (1.0 + al) * d.contact_force(p) * c0.shape[static_cast<size_t>(j)]);
+        if (c1.stored[static_cast<size_t>(j)] >= 0) add_to_r(c1.stored[static_cast<size_t>(j)], d.z(num_states + p) * c1.shape[static_cast<size_t>(j)]);
+        if (c0.stored[static_cast<size_t>(j)] >= 0) {
+          add_to_r(c0.stored[static_cast<size_t>(j)], -al / (1.0 + al) * d.contact_force(p) * c0.shape[static_cast<size_t>(j)]);
         }
       }
     }

@@ -67,15 +67,21 @@ std::vector<MovingPantograph> off_line_pantograph() {
 }
 
 // Gaussian pulse of amplitude A at x0 (w and its slope on the rotations), at rest; a = -M^-1 K u.
+// (The state vectors are in the solver's order: set through set_natural.)
 void set_pulse(const FeModel& model, FeSimulationData& d, double x0, double width, double amp) {
+  Eigen::VectorXd u(model.num_dofs);
   for (int i = 0; i < model.num_dofs; ++i) {
     const double x = model.dof_position[static_cast<size_t>(i)];
     const double g = amp * std::exp(-std::pow((x - x0) / width, 2));
-    d.u(i) = model.dof_is_rotation[static_cast<size_t>(i)] ? -2.0 * (x - x0) / (width * width) * g : g;
+    u(i) = model.dof_is_rotation[static_cast<size_t>(i)] ? -2.0 * (x - x0) / (width * width) * g : g;
   }
   Eigen::VectorXd ku(model.num_dofs);
-  d.stiffness.multiply(d.u.data(), ku.data());
-  for (int i = 0; i < model.num_dofs; ++i) d.a(i) = -ku(i) / d.mass.diagonal(i);
+  d.stiffness.multiply(u.data(), ku.data());
+  Eigen::VectorXd a(model.num_dofs);
+  for (int i = 0; i < model.num_dofs; ++i) a(i) = -ku(i) / d.mass.diagonal(i);
+  d.set_natural(d.u, u);
+  d.set_natural(d.a, a);
+  d.predicted = false;
 }
 
 TEST(FeDynamics, PulseTravelsAtTheWaveSpeed) {
@@ -89,11 +95,12 @@ TEST(FeDynamics, PulseTravelsAtTheWaveSpeed) {
   for (long k = 0; k < steps; ++k) fe_step(model, pantographs, d);
   // The right-going half of the pulse: its peak.
   double best = 0.0, where = 0.0;
+  const Eigen::VectorXd u = d.natural(d.u);
   for (int i = 0; i < model.num_dofs; ++i) {
     const double x = model.dof_position[static_cast<size_t>(i)];
     if (model.dof_is_rotation[static_cast<size_t>(i)] || x < 150.0) continue;
-    if (d.u(i) > best) {
-      best = d.u(i);
+    if (u(i) > best) {
+      best = u(i);
       where = x;
     }
   }
@@ -117,9 +124,11 @@ TEST(FeDynamics, UndampedAverageAccelerationConservesEnergy) {
   set_pulse(model, d, 50.0, 2.0, 0.02);
   const auto energy = [&] {
     Eigen::VectorXd ku(model.num_dofs), mv(model.num_dofs);
-    d.stiffness.multiply(d.u.data(), ku.data());
-    d.mass.multiply(d.v.data(), mv.data());
-    return 0.5 * d.u.dot(ku) + 0.5 * d.v.dot(mv);
+    const Eigen::VectorXd u = d.natural(d.u);
+    const Eigen::VectorXd v = d.natural(d.v);
+    d.stiffness.multiply(u.data(), ku.data());
+    d.mass.multiply(v.data(), mv.data());
+    return 0.5 * u.dot(ku) + 0.5 * v.dot(mv);
   };
   const double e0 = energy();
   ASSERT_GT(e0, 0.0);
@@ -137,9 +146,11 @@ TEST(FeDynamics, UndampedAverageAccelerationConservesEnergy) {
   set_pulse(hht, h, 50.0, 2.0, 0.02);
   for (int k = 0; k < 1500; ++k) fe_step(hht, pantographs, h);
   Eigen::VectorXd ku(hht.num_dofs), mv(hht.num_dofs);
-  h.stiffness.multiply(h.u.data(), ku.data());
-  h.mass.multiply(h.v.data(), mv.data());
-  EXPECT_LT(0.5 * h.u.dot(ku) + 0.5 * h.v.dot(mv), 0.999 * e0);
+  const Eigen::VectorXd hu = h.natural(h.u);
+  const Eigen::VectorXd hv = h.natural(h.v);
+  h.stiffness.multiply(hu.data(), ku.data());
+  h.mass.multiply(hv.data(), mv.data());
+  EXPECT_LT(0.5 * hu.dot(ku) + 0.5 * hv.dot(mv), 0.999 * e0);
 }
 
 // One 55 m span with slack droppers and a pantograph pushing hard: droppers near it go slack,
@@ -175,8 +186,8 @@ TEST(FeDynamics, SlackDropperCarriesNoCompression) {
   while (!d.done()) {
     fe_step(model, pantographs, d);
     for (size_t k = 0; k < d.slack.size(); ++k) {
-      const double e = d.dropper_e0[k] + (d.dropper_upper[k] >= 0 ? d.u(d.dropper_upper[k]) : 0.0) -
-                       (d.dropper_lower[k] >= 0 ? d.u(d.dropper_lower[k]) : 0.0);
+      const double e = d.dropper_e0[k] + (d.dropper_upper[k] >= 0 ? d.u(d.stored(d.dropper_upper[k])) : 0.0) -
+                       (d.dropper_lower[k] >= 0 ? d.u(d.stored(d.dropper_lower[k])) : 0.0);
       const double force = (d.slack[k] ? d.dropper_kc[k] : d.dropper_k[k]) * e;
       EXPECT_GE(force, -1e-6) << "dropper " << k << " at step " << d.step_index;
       if (d.slack[k]) {

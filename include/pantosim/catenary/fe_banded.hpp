@@ -125,6 +125,16 @@ class BandedPartitionedLdlt {
   /// x <- A^{-1} x, x of length n. Does not allocate.
   void solve(double* x) const;
 
+  /// The solver's own ordering of the unknowns, in which solve_stored() needs no reordering:
+  /// the interior blocks interleaved (row r of block j at r lanes + j, the last block padded
+  /// with rows that must hold zero), then the separators. Identity when not partitioned.
+  int storage_size() const { return partitioned_ ? rows_ * lanes_ + (lanes_ - 1) * b_ : n_; }
+  /// Where unknown i (natural order) is stored.
+  int storage_index(int i) const;
+  /// x <- A^{-1} x with x in the storage order (length storage_size(), padding zero on entry;
+  /// it stays zero). Does not allocate.
+  void solve_stored(double* x) const;
+
  private:
   int n_ = 0;
   int b_ = 0;
@@ -141,15 +151,15 @@ class BandedPartitionedLdlt {
   BandedLdlt block_factor_;           ///< scratch of factor()
   std::vector<double> lane_lower_;    ///< (rows_ + b) b lanes, interleaved (simd/kernels.hpp)
   std::vector<double> lane_inv_diag_; ///< rows_ lanes
-  mutable std::vector<double> lane_x_;  ///< rows_ lanes, solve scratch
-  // Couplings A(i, g) of separator rows g to interior rows i: row g's entries at
-  // [coupling_begin_[s], coupling_begin_[s + 1]) for separator unknown s.
+  mutable std::vector<double> stored_x_;  ///< storage_size(), scratch of solve()
+  // Couplings A(i, g) of separator rows g to interior rows i (storage index): row g's entries
+  // at [coupling_begin_[s], coupling_begin_[s + 1]) for separator unknown s.
   std::vector<int> coupling_begin_, coupling_row_;
   std::vector<double> coupling_value_;
   std::vector<double> schur_;         ///< Cholesky factor of the separators' Schur complement
   mutable std::vector<double> separator_x_;  ///< solve scratch
-  // Truncated spikes: spike k subtracts spike_values_[spike_begin_[k] + i] x_s from row
-  // spike_row_[k] + i, s = spike_unknown_[k].
+  // Truncated spikes: spike k subtracts spike_values_[spike_begin_[k] + i] x_s from the
+  // unknown stored at spike_row_[k] + i lanes (rows of one block), s = spike_unknown_[k].
   std::vector<int> spike_unknown_, spike_row_, spike_begin_;
   std::vector<double> spike_values_;
   std::vector<double> spike_work_;    ///< scratch of factor()
@@ -181,6 +191,10 @@ class BandedUpdatedSolver {
   int updates() const { return static_cast<int>(term_upper_.size()); }
   /// x <- (A + updates)^{-1} x, x of length n. Does not allocate.
   void solve(double* x) const;
+  /// The same in the partitioned factor's storage order (BandedPartitionedLdlt::solve_stored).
+  void solve_stored(double* x) const;
+  int storage_size() const { return full_.storage_size(); }
+  int storage_index(int i) const { return full_.storage_index(i); }
   /// As BandedLdlt::solve_local, for the updated matrix: writes x into `out` over the returned
   /// [first, last] (zero on entry outside it), `work` scratch of length n, zero on entry/exit.
   void solve_local(const int* rhs_index, const double* rhs_value, int count, double tol,
@@ -190,16 +204,19 @@ class BandedUpdatedSolver {
 
  private:
   // y <- y - Z H^{-1} G^T y over the rows where Z is stored; widens [first, last] if given.
-  void correct(double* y, int* first, int* last) const;
+  // `stored`: y in the partitioned factor's storage order.
+  void correct(double* y, bool stored, int* first, int* last) const;
 
   BandedPartitionedLdlt full_;
   BandedLdlt local_;
   double tolerance_ = 1e-14;          ///< relative truncation of the columns of Z
   std::vector<int> term_upper_, term_lower_;
+  std::vector<int> term_upper_stored_, term_lower_stored_;
   std::vector<double> term_coefficient_;
   // Z column k: z_values_[z_begin_[k] + i] is row z_first_[k] + i.
   std::vector<int> z_first_, z_begin_;
   std::vector<double> z_values_;
+  std::vector<int> z_stored_;         ///< storage index of each entry of z_values_
   std::vector<double> h_;             ///< LU factor of H, row-major, with pivots h_pivot_
   std::vector<int> h_pivot_;
   std::vector<double> column_, scratch_;  ///< n, zero between uses

@@ -39,12 +39,16 @@ struct FeContactPoint {
   int wire = -1;                      ///< contact wire touched; -1 = off every contact wire
   int element = -1;                   ///< element of that wire
   std::array<int, 4> dofs{{-1, -1, -1, -1}};  ///< its DOFs (-1 = fixed)
+  std::array<int, 4> stored{{-1, -1, -1, -1}};  ///< where they are in the state vectors
   std::array<double, 4> shape{};      ///< Hermite shape functions at the point
   double static_offset = 0.0;         ///< m, static wire height there minus the reference
 };
 
 /// The work space of one FE run (like SimulationData): sized by prepare_fe_simulation(), then
-/// advanced by fe_step() without allocation.
+/// advanced by fe_step() without allocation. The state vectors (u, v, a and the step buffers
+/// marked "stored") hold the DOFs in the solver's order, not the model's: DOF i is at
+/// storage[i] (the partitioned solver's interleaved blocks, BandedPartitionedLdlt; a few padding
+/// entries stay zero). natural() and set_natural() convert.
 struct FeSimulationData {
   // Constants of the run.
   double length = 0.0;                ///< m
@@ -65,6 +69,9 @@ struct FeSimulationData {
   BandedMatrix mass;                  ///< M, with dropper masses
   BandedMatrix iteration_base;        ///< S0 = M + (1+alpha)(gamma dt C + beta dt^2 K0)
   BandedUpdatedSolver solver;         ///< S0 factorised once, updated for `factored_slack`
+  std::vector<int> storage;           ///< model DOF -> index in the stored vectors
+  Eigen::VectorXd mass_diagonal;      ///< stored: diagonal of M (lumped mass)
+  Eigen::VectorXd natural_in, natural_out;  ///< model order, scratch of products with K0 and M
   Eigen::VectorXd offsets;            ///< m, per pantograph
   std::vector<int> state_offset;      ///< start of each pantograph's state in `panto_state`
   std::vector<double> reference_height;  ///< m, static wire height each pantograph starts at
@@ -73,6 +80,7 @@ struct FeSimulationData {
   // Droppers: dofs (-1 = fixed), stiffness in tension and while slack, static elongation and
   // force, whether they can go slack.
   std::vector<int> dropper_upper, dropper_lower;
+  std::vector<int> dropper_upper_stored, dropper_lower_stored;
   std::vector<double> dropper_k, dropper_kc, dropper_e0, dropper_f0;
   std::vector<unsigned char> dropper_can_slack;
   std::vector<unsigned char> slack;          ///< state at the current time
@@ -83,24 +91,25 @@ struct FeSimulationData {
   // Output sampling.
   std::vector<std::vector<int>> snapshot_element;  ///< [wire][point], -1 = off the wire
   std::vector<std::vector<std::array<double, 4>>> snapshot_shape;  ///< [wire][point]
-  std::vector<int> support_dof;       ///< contact-wire w DOF at each interior boundary, -1 = none
+  std::vector<int> support_dof;       ///< stored index of the contact-wire w DOF at each interior boundary, -1 = none
   std::vector<long> snapshot_steps;   ///< step of each snapshot, ascending
   long next_snapshot = 0;             ///< snapshots recorded
 
   // Time-varying numbers.
   long step_index = 0;                ///< steps taken
-  Eigen::VectorXd u, v, a;            ///< m, m/s, m/s^2: deviations from statics
-  Eigen::VectorXd internal;           ///< N, C v + f_int(u) at the current time (HHT)
+  Eigen::VectorXd u, v, a;            ///< stored; m, m/s, m/s^2: deviations from statics
+  Eigen::VectorXd internal;           ///< stored; N, C v + f_int(u) at the current time (HHT)
   // K0 up and K0 vp at the next step's predictors, kept by the Newmark recursion itself (K0 a1
   // follows from the solved equation), so that no product with K0 is needed per step; made
   // exact again from u, v, a every kStiffnessResync steps, and at step 0 (tests may set the
   // state after preparation).
-  Eigen::VectorXd stiffness_up, stiffness_vp;
-  Eigen::VectorXd up, vp, rhs_base, rhs, a0, scratch, work;  ///< step buffers
+  Eigen::VectorXd stiffness_up, stiffness_vp;  ///< stored
+  Eigen::VectorXd up, vp, rhs_base, rhs, a0;   ///< stored step buffers
+  Eigen::VectorXd scratch, work;               ///< model order, step buffers
   /// up, vp, rhs_base and a0 already hold the next step's predictors (computed in the
   /// previous step's corrector pass); a test that changes u, v or a between steps must clear it.
   bool predicted = false;
-  std::vector<Eigen::VectorXd> response;  ///< per pantograph, S^{-1} n_p (local)
+  std::vector<Eigen::VectorXd> response;  ///< per pantograph, S^{-1} n_p (local, model order)
   std::vector<int> response_first, response_last;  ///< its written range
   std::vector<FeContactPoint> contact;      ///< per pantograph, at the current time
   std::vector<FeContactPoint> next_contact; ///< per pantograph, at the end of the step
@@ -117,6 +126,12 @@ struct FeSimulationData {
   SimulationResult result;            ///< filled as the run goes
 
   double time() const { return static_cast<double>(step_index) * time_step; }
+  /// Index of model DOF `dof` in the stored vectors (-1 for -1).
+  int stored(int dof) const { return dof < 0 ? -1 : storage[static_cast<size_t>(dof)]; }
+  /// A stored vector in model DOF order.
+  Eigen::VectorXd natural(const Eigen::VectorXd& x) const;
+  /// Set a stored vector from values in model DOF order.
+  void set_natural(Eigen::VectorXd& x, const Eigen::VectorXd& values) const;
   bool done() const { return step_index >= num_steps; }
 };
 
