@@ -6,11 +6,16 @@ file(GLOB_RECURSE PANTOSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 list(FILTER PANTOSIM_TEST_SOURCES EXCLUDE REGEX "/cli/")
 add_executable(pantosim_tests ${PANTOSIM_TEST_SOURCES})
 target_link_libraries(pantosim_tests PRIVATE pantosim fmt::fmt nlohmann_json::nlohmann_json
-                      GTest::gtest_main pantosim_warnings)
+                      tomlplusplus::tomlplusplus GTest::gtest_main pantosim_warnings)
 target_include_directories(pantosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pantosim_tests PRIVATE
   PANTOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(pantosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The FE tests and the standards regression again with the baseline SIMD kernels, so that every
+# kernel variant the build machine runs is checked (the default run uses the widest).
+add_test(NAME fe_tests_baseline_kernels
+         COMMAND pantosim_tests --gtest_filter=Fe*:StandardsRegression.*)
+set_tests_properties(fe_tests_baseline_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=baseline TIMEOUT 900)
 
 # Command-line tests: run the built pantosim binary end to end.
 if(PANTOSIM_BUILD_APPS)
