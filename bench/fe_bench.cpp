@@ -57,7 +57,8 @@ BENCHMARK(BM_FeStep)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMicros
 
 // One full solve with the step's iteration matrix (10 spans): Arg -1 the one-sided BandedLdlt,
 // Arg k the partitioned BandedPartitionedLdlt with SIMD variant k of available_simd_variants()
-// (0 baseline, 1 avx2, 2 avx512; skipped where the processor lacks it).
+// (0 baseline, 1 avx2, 2 avx512; skipped where the processor lacks it), on a vector in its
+// storage order, as the FE step calls it (solve_stored).
 void BM_FeBandSolve(benchmark::State& state) {
   const Case c = benchmark_case(10);
   const FeModel model = build_fe_model(c.catenary);
@@ -80,12 +81,13 @@ void BM_FeBandSolve(benchmark::State& state) {
     state.SetLabel(fmt::format("partitioned, {}, {} lanes", variants[static_cast<size_t>(which)], partitioned.lanes()));
     state.counters["spike_rows"] = static_cast<double>(partitioned.spike_rows());
   }
-  Eigen::VectorXd x = Eigen::VectorXd::Ones(model.num_dofs);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(which < 0 ? model.num_dofs : partitioned.storage_size());
+  for (int i = 0; i < model.num_dofs; ++i) x(which < 0 ? i : partitioned.storage_index(i)) = 1.0;
   for (auto _ : state) {
     if (which < 0) {
       one_sided.solve(x.data());
     } else {
-      partitioned.solve(x.data());
+      partitioned.solve_stored(x.data());
     }
     benchmark::DoNotOptimize(x.data());
   }

@@ -399,6 +399,8 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
     }
   }
   // Couplings of each separator row to the interior rows within the band.
+  storage_.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) storage_[static_cast<size_t>(i)] = storage_index(i);
   coupling_begin_.assign(1, 0);
   coupling_row_.clear();
   coupling_value_.clear();
@@ -431,9 +433,10 @@ void BandedPartitionedLdlt::solve(double* x) const {
     return;
   }
   double* y = stored_x_.data();
-  for (int i = 0; i < n_; ++i) y[storage_index(i)] = x[i];
+  const int* at = storage_.data();
+  for (int i = 0; i < n_; ++i) y[at[i]] = x[i];
   solve_stored(y);
-  for (int i = 0; i < n_; ++i) x[i] = y[storage_index(i)];
+  for (int i = 0; i < n_; ++i) x[i] = y[at[i]];
 }
 
 void BandedPartitionedLdlt::solve_stored(double* x) const {

@@ -152,6 +152,7 @@ class BandedPartitionedLdlt {
   std::vector<double> lane_lower_;    ///< (rows_ + b) b lanes, interleaved (simd/kernels.hpp)
   std::vector<double> lane_inv_diag_; ///< rows_ lanes
   mutable std::vector<double> stored_x_;  ///< storage_size(), scratch of solve()
+  std::vector<int> storage_;          ///< storage_index() of every unknown
   // Couplings A(i, g) of separator rows g to interior rows i (storage index): row g's entries
   // at [coupling_begin_[s], coupling_begin_[s + 1]) for separator unknown s.
   std::vector<int> coupling_begin_, coupling_row_;
