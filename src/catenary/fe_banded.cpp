@@ -313,11 +313,14 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
   stored_x_.assign(static_cast<size_t>(m) * uP + static_cast<size_t>((P - 1) * b), 0.0);
   separator_x_.assign(static_cast<size_t>(ns), 0.0);
   schur_.assign(static_cast<size_t>(ns) * static_cast<size_t>(ns), 0.0);
-  spike_unknown_.clear();
-  spike_row_.clear();
-  spike_begin_.clear();
-  spike_values_.clear();
-  spike_work_.assign(static_cast<size_t>(m), 0.0);
+  // The spikes, kept where they exceed kSpikeTolerance of their peak, then stored as blocks.
+  struct Spike {
+    int lane, unknown, first;
+    bool top;
+    std::vector<double> values;
+  };
+  std::vector<Spike> spikes;
+  std::vector<double> spike_work(static_cast<size_t>(m), 0.0);
   for (int s = 0; s < ns; ++s) {
     for (int r = 0; r < ns; ++r) {
       if (s / b == r / b) schur_[static_cast<size_t>(s) * ns + r] = a(sep_row(s), sep_row(r));
@@ -353,38 +356,63 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
     };
     for (int s = s_lo; s < s_hi; ++s) {
       const int g = sep_row(s);
-      std::fill(spike_work_.begin(), spike_work_.end(), 0.0);
+      std::fill(spike_work.begin(), spike_work.end(), 0.0);
       for (int r = std::max(0, g - b - start); r < std::min(count, g + b + 1 - start); ++r) {
-        spike_work_[static_cast<size_t>(r)] = coupling(r, s);
+        spike_work[static_cast<size_t>(r)] = coupling(r, s);
       }
-      block_factor_.solve(spike_work_.data());
+      block_factor_.solve(spike_work.data());
       // Schur complement: S(t, s) -= A(I_j, g_t)^T G_s, over the rows where A(I_j, g_t) != 0.
       for (int t = s_lo; t < s_hi; ++t) {
         const int gt = sep_row(t);
         double v = 0.0;
         for (int r = std::max(0, gt - b - start); r < std::min(count, gt + b + 1 - start); ++r) {
-          v += coupling(r, t) * spike_work_[static_cast<size_t>(r)];
+          v += coupling(r, t) * spike_work[static_cast<size_t>(r)];
         }
         schur_[static_cast<size_t>(t) * ns + s] -= v;
       }
       double peak = 0.0;
-      for (int r = 0; r < count; ++r) peak = std::max(peak, std::abs(spike_work_[static_cast<size_t>(r)]));
+      for (int r = 0; r < count; ++r) peak = std::max(peak, std::abs(spike_work[static_cast<size_t>(r)]));
       int first = count;
       int last = -1;
       for (int r = 0; r < count; ++r) {
-        if (std::abs(spike_work_[static_cast<size_t>(r)]) > kSpikeTolerance * peak) {
+        if (std::abs(spike_work[static_cast<size_t>(r)]) > kSpikeTolerance * peak) {
           first = std::min(first, r);
           last = r;
         }
       }
       if (last < first) continue;
-      spike_unknown_.push_back(s);
-      spike_row_.push_back(first * P + j);  // stored index of the first row; rows P apart
-      spike_begin_.push_back(static_cast<int>(spike_values_.size()));
-      spike_values_.insert(spike_values_.end(), spike_work_.begin() + first, spike_work_.begin() + last + 1);
+      // A separator above block j (unknowns of block j - 1) reaches its top rows.
+      const bool top = s < j * b;
+      Spike spike{j, s, top ? 0 : first, top, {}};
+      spike.values.assign(spike_work.begin() + spike.first, spike_work.begin() + last + 1);
+      spikes.push_back(std::move(spike));
     }
   }
-  spike_begin_.push_back(static_cast<int>(spike_values_.size()));
+  top_rows_ = 0;
+  bottom_rows_ = 0;
+  for (const Spike& k : spikes) {
+    const int len = static_cast<int>(k.values.size());
+    if (k.top) {
+      top_rows_ = std::max(top_rows_, len);
+    } else {
+      bottom_rows_ = std::max(bottom_rows_, m - k.first);
+    }
+  }
+  top_spikes_.assign(static_cast<size_t>(top_rows_) * ub * uP, 0.0);
+  bottom_spikes_.assign(static_cast<size_t>(bottom_rows_) * ub * uP, 0.0);
+  side_x_.assign(2 * ub * uP, 0.0);
+  for (const Spike& k : spikes) {
+    const int q = k.unknown % b;
+    for (size_t i = 0; i < k.values.size(); ++i) {
+      const int r = k.first + static_cast<int>(i);
+      if (k.top) {
+        top_spikes_[(static_cast<size_t>(r) * ub + static_cast<size_t>(q)) * uP + static_cast<size_t>(k.lane)] = k.values[i];
+      } else {
+        const int rr = r - (m - bottom_rows_);
+        bottom_spikes_[(static_cast<size_t>(rr) * ub + static_cast<size_t>(q)) * uP + static_cast<size_t>(k.lane)] = k.values[i];
+      }
+    }
+  }
   // Dense Cholesky of the Schur complement (lower triangle, row-major).
   for (int s = 0; s < ns; ++s) {
     for (int r = 0; r <= s; ++r) {
@@ -397,6 +425,12 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
         schur_[static_cast<size_t>(s) * ns + r] = v / schur_[static_cast<size_t>(r) * ns + r];
       }
     }
+  }
+  schur_t_.assign(schur_.size(), 0.0);
+  schur_inv_diag_.assign(static_cast<size_t>(ns), 0.0);
+  for (int s = 0; s < ns; ++s) {
+    schur_inv_diag_[static_cast<size_t>(s)] = 1.0 / schur_[static_cast<size_t>(s) * ns + s];
+    for (int r = 0; r <= s; ++r) schur_t_[static_cast<size_t>(r) * ns + s] = schur_[static_cast<size_t>(s) * ns + r];
   }
   // Couplings of each separator row to the interior rows within the band.
   storage_.resize(static_cast<size_t>(n));
@@ -451,7 +485,8 @@ void BandedPartitionedLdlt::solve_stored(double* x) const {
   double* sx = separator_x_.data();
   double* xs = x + static_cast<size_t>(m) * P;  // the separators, after the interleaved blocks
   for (int s = 0; s < ns; ++s) sx[s] = xs[s];
-  static_cast<const simd::Kernels*>(kernels_)->lane_solve(b, m, lane_lower_.data(), lane_inv_diag_.data(), x);
+  const auto* kernels = static_cast<const simd::Kernels*>(kernels_);
+  kernels->lane_solve(b, m, lane_lower_.data(), lane_inv_diag_.data(), x);
   // Separators: (A_S - E^T G) x_S = f_S - E^T y, then x_I = y - G x_S.
   for (int s = 0; s < ns; ++s) {
     double v = sx[s];
@@ -460,25 +495,33 @@ void BandedPartitionedLdlt::solve_stored(double* x) const {
     }
     sx[s] = v;
   }
+  // The Cholesky factor L by rows for the forward pass, L^T by rows for the backward one.
   const double* l = schur_.data();
+  const double* lt = schur_t_.data();
+  const double* inv = schur_inv_diag_.data();
   for (int s = 0; s < ns; ++s) {
     double v = sx[s];
     for (int t = 0; t < s; ++t) v -= l[static_cast<size_t>(s) * ns + t] * sx[t];
-    sx[s] = v / l[static_cast<size_t>(s) * ns + s];
+    sx[s] = v * inv[s];
   }
   for (int s = ns - 1; s >= 0; --s) {
     double v = sx[s];
-    for (int t = s + 1; t < ns; ++t) v -= l[static_cast<size_t>(t) * ns + s] * sx[t];
-    sx[s] = v / l[static_cast<size_t>(s) * ns + s];
+    for (int t = s + 1; t < ns; ++t) v -= lt[static_cast<size_t>(s) * ns + t] * sx[t];
+    sx[s] = v * inv[s];
   }
   for (int s = 0; s < ns; ++s) xs[s] = sx[s];
-  for (size_t k = 0; k + 1 < spike_begin_.size(); ++k) {
-    const double v = sx[spike_unknown_[k]];
-    double* xr = x + spike_row_[k];
-    const double* g = spike_values_.data() + spike_begin_[k];
-    const int len = spike_begin_[k + 1] - spike_begin_[k];
-    for (int i = 0; i < len; ++i) xr[static_cast<size_t>(i) * P] -= g[i] * v;
+  // x_I -= G x_S, row by row over the lanes: block j sees the separator above it (unknowns of
+  // block j - 1) at its top and the one below (block j) at its bottom.
+  double* above = side_x_.data();
+  double* below = above + static_cast<size_t>(b) * P;
+  for (int q = 0; q < b; ++q) {
+    for (int j = 0; j < P; ++j) {
+      above[q * P + j] = j > 0 ? sx[(j - 1) * b + q] : 0.0;
+      below[q * P + j] = j < P - 1 ? sx[j * b + q] : 0.0;
+    }
   }
+  kernels->spike_correct(b, top_rows_, top_spikes_.data(), above, x);
+  kernels->spike_correct(b, bottom_rows_, bottom_spikes_.data(), below, x + static_cast<size_t>(m - bottom_rows_) * P);
 }
 
 // ---- Low-rank updates ------------------------------------------------------------------------

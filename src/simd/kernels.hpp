@@ -35,6 +35,9 @@ struct Kernels {
   /// lane j at x[r lanes + j]; L(r, r - b + t) at lower[(r b + t) lanes + j], with `rows + b`
   /// rows of `lower` (the last b zero); 1/D at inv_diag[r lanes + j].
   void (*lane_solve)(int b, int rows, const double* lower, const double* inv_diag, double* x);
+  /// x[r lanes + j] -= sum_q g[(r b + q) lanes + j] side[q lanes + j] for r < rows: the spike
+  /// correction of BandedPartitionedLdlt (the separators' values `side` seen by each lane).
+  void (*spike_correct)(int b, int rows, const double* g, const double* side, double* x);
   /// Predictors up, vp and base = alpha r0 - (1+alpha)(K0 up + bR K0 vp + aR M vp), copied
   /// into a0.
   void (*predict)(const StepPass& p);

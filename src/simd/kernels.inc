@@ -106,6 +106,21 @@ void lane_solve(int b, int rows, const double* lower, const double* inv_diag, do
   }
 }
 
+void spike_correct(int b, int rows, const double* __restrict g, const double* __restrict side,
+                   double* __restrict x) {
+  constexpr int P = kLanes;
+  for (int r = 0; r < rows; ++r) {
+    double* xr = x + static_cast<long>(r) * P;
+    const double* gr = g + static_cast<long>(r) * b * P;
+    double s[P];
+    for (int j = 0; j < P; ++j) s[j] = xr[j];
+    for (int q = 0; q < b; ++q) {
+      for (int j = 0; j < P; ++j) s[j] -= gr[q * P + j] * side[q * P + j];
+    }
+    for (int j = 0; j < P; ++j) xr[j] = s[j];
+  }
+}
+
 // The loops take every vector as a __restrict parameter, so that the compiler knows the
 // stores alias neither each other nor the constants, and vectorises them.
 template <bool kLumped>
@@ -263,7 +278,7 @@ double correct(const StepPass& p) {
 }  // namespace
 
 const Kernels& kernels() {
-  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes, &lane_solve, &predict, &correct, &correct_predict};
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes, &lane_solve, &spike_correct, &predict, &correct, &correct_predict};
   return k;
 }
 

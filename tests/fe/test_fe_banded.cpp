@@ -75,9 +75,9 @@ TEST(FeBanded, PartitionedSolveMatchesTheMatrixForEveryVariant) {
             EXPECT_GT(lanes.lanes(), 1) << variant << " b " << b << " n " << n;
           }
           // Mass-dominated: the spikes are cut where they fall below 2^-60 of their peak, a few
-          // bands from the separator whatever the size (about 8 b rows for this matrix).
+          // bands from the separator whatever the size (about 8 b rows each way here).
           if (kind == 1 && lanes.lanes() > 1) {
-            EXPECT_LE(lanes.spike_rows(), 12L * b * lanes.spikes()) << variant << " b " << b << " n " << n;
+            EXPECT_LE(lanes.spike_rows(), 24 * b) << variant << " b " << b << " n " << n;
           }
         }
       }

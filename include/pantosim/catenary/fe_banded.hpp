@@ -119,9 +119,9 @@ class BandedPartitionedLdlt {
   int size() const { return n_; }
   /// Interior blocks solved together (1 when the plain factorisation is used).
   int lanes() const { return partitioned_ ? lanes_ : 1; }
-  /// Spikes kept, and their rows in all (the cost of the correction step, per solve).
-  int spikes() const { return static_cast<int>(spike_unknown_.size()); }
-  long spike_rows() const { return static_cast<long>(spike_values_.size()); }
+  /// Rows of each block that the spikes reach (from its top and from its bottom, together):
+  /// the cost of the correction step, per lane and separator unknown.
+  int spike_rows() const { return top_rows_ + bottom_rows_; }
   /// x <- A^{-1} x, x of length n. Does not allocate.
   void solve(double* x) const;
 
@@ -157,13 +157,18 @@ class BandedPartitionedLdlt {
   // at [coupling_begin_[s], coupling_begin_[s + 1]) for separator unknown s.
   std::vector<int> coupling_begin_, coupling_row_;
   std::vector<double> coupling_value_;
-  std::vector<double> schur_;         ///< Cholesky factor of the separators' Schur complement
+  std::vector<double> schur_;         ///< Cholesky factor L of the separators' Schur complement
+  std::vector<double> schur_t_;       ///< L^T (row-major), for the backward pass
+  std::vector<double> schur_inv_diag_;  ///< 1 / L(s, s)
   mutable std::vector<double> separator_x_;  ///< solve scratch
-  // Truncated spikes: spike k subtracts spike_values_[spike_begin_[k] + i] x_s from the
-  // unknown stored at spike_row_[k] + i lanes (rows of one block), s = spike_unknown_[k].
-  std::vector<int> spike_unknown_, spike_row_, spike_begin_;
-  std::vector<double> spike_values_;
-  std::vector<double> spike_work_;    ///< scratch of factor()
+  // Truncated spikes, as dense blocks interleaved like the factor: the top rows of block j
+  // respond to the separator above it, top_spikes_[(r b + q) lanes + j] to its unknown q (rows
+  // r < top_rows_); the bottom rows to the one below, bottom_spikes_ likewise for rows
+  // rows_ - bottom_rows_ + r. Zero where a block has no such separator.
+  int top_rows_ = 0;
+  int bottom_rows_ = 0;
+  std::vector<double> top_spikes_, bottom_spikes_;
+  mutable std::vector<double> side_x_;  ///< 2 b lanes: separator values seen by each block
 };
 
 /// Solves (A + sum_k c_k g_k g_k^T) x = r with A factorised once, for the FE step's slack
