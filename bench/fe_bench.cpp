@@ -83,11 +83,12 @@ void BM_FeBandSolve(benchmark::State& state) {
   }
   Eigen::VectorXd x = Eigen::VectorXd::Zero(which < 0 ? model.num_dofs : partitioned.storage_size());
   for (int i = 0; i < model.num_dofs; ++i) x(which < 0 ? i : partitioned.storage_index(i)) = 1.0;
+  const Eigen::VectorXd rhs = x;
   for (auto _ : state) {
     if (which < 0) {
       one_sided.solve(x.data());
     } else {
-      partitioned.solve_stored(x.data());
+      partitioned.solve_stored(rhs.data(), x.data());
     }
     benchmark::DoNotOptimize(x.data());
   }

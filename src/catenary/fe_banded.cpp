@@ -311,6 +311,7 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
   lane_lower_.assign(static_cast<size_t>(m + b) * ub * uP, 0.0);
   lane_inv_diag_.assign(static_cast<size_t>(m) * uP, 0.0);
   stored_x_.assign(static_cast<size_t>(m) * uP + static_cast<size_t>((P - 1) * b), 0.0);
+  stored_rhs_.assign(stored_x_.size(), 0.0);
   separator_x_.assign(static_cast<size_t>(ns), 0.0);
   schur_.assign(static_cast<size_t>(ns) * static_cast<size_t>(ns), 0.0);
   // The spikes, kept where they exceed kSpikeTolerance of their peak, then stored as blocks.
@@ -466,15 +467,17 @@ void BandedPartitionedLdlt::solve(double* x) const {
     whole_.solve(x);
     return;
   }
+  double* f = stored_rhs_.data();
   double* y = stored_x_.data();
   const int* at = storage_.data();
-  for (int i = 0; i < n_; ++i) y[at[i]] = x[i];
-  solve_stored(y);
+  for (int i = 0; i < n_; ++i) f[at[i]] = x[i];
+  solve_stored(f, y);
   for (int i = 0; i < n_; ++i) x[i] = y[at[i]];
 }
 
-void BandedPartitionedLdlt::solve_stored(double* x) const {
+void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x) const {
   if (!partitioned_) {
+    std::copy(rhs, rhs + n_, x);
     whole_.solve(x);
     return;
   }
@@ -484,9 +487,10 @@ void BandedPartitionedLdlt::solve_stored(double* x) const {
   const int ns = (P - 1) * b;
   double* sx = separator_x_.data();
   double* xs = x + static_cast<size_t>(m) * P;  // the separators, after the interleaved blocks
-  for (int s = 0; s < ns; ++s) sx[s] = xs[s];
+  const double* fs = rhs + static_cast<size_t>(m) * P;
+  for (int s = 0; s < ns; ++s) sx[s] = fs[s];
   const auto* kernels = static_cast<const simd::Kernels*>(kernels_);
-  kernels->lane_solve(b, m, lane_lower_.data(), lane_inv_diag_.data(), x);
+  kernels->lane_solve(b, m, lane_lower_.data(), lane_inv_diag_.data(), rhs, x);
   // Separators: (A_S - E^T G) x_S = f_S - E^T y, then x_I = y - G x_S.
   for (int s = 0; s < ns; ++s) {
     double v = sx[s];
@@ -683,8 +687,8 @@ void BandedUpdatedSolver::solve(double* x) const {
   correct(x, false, nullptr, nullptr);
 }
 
-void BandedUpdatedSolver::solve_stored(double* x) const {
-  full_.solve_stored(x);
+void BandedUpdatedSolver::solve_stored(const double* rhs, double* x) const {
+  full_.solve_stored(rhs, x);
   correct(x, true, nullptr, nullptr);
 }
 

@@ -18,35 +18,35 @@ struct StepPass {
   double inv_1pal;                  // 1 / (1 + alpha)
   bool lumped;                      // `mass` is the diagonal of M; else M vp (predict) or M a1 (correct)
   const double* mass;
-  double* u; double* v; double* a;  // state at the start of the step, updated by correct
+  double* u; double* v;             // state at the start of the step, updated by correct
+  double* a;                        // acceleration at the start (predict); the solved a1 (correct)
   double* ku; double* kv;           // K0 up and K0 vp, advanced by correct
   double* r;                        // C v + f_int(u) (HHT), updated by correct
   double* up; double* vp;           // predictors (predict writes vp only when lumped)
-  double* base;                     // rhs without the sparse loads (predict), S0 a1 (correct)
-  double* a0;                       // copy of base (predict), the solved a1 (correct)
+  double* base;                     // right-hand side without the sparse loads (predict), S0 a1 (correct)
 };
 
 /// One instruction-set variant of the kernels.
 struct Kernels {
   const char* name;   ///< "baseline", "avx2" or "avx512"
   int lanes;          ///< independent band systems solved together by lane_solve
-  /// x <- A^{-1} x for `lanes` independent unit-lower LDL^T factors of the same size and
+  /// x = A^{-1} rhs for `lanes` independent unit-lower LDL^T factors of the same size and
   /// half-bandwidth b, in the lane layout of BandedPartitionedLdlt (fe_banded.hpp): row r of
   /// lane j at x[r lanes + j]; L(r, r - b + t) at lower[(r b + t) lanes + j], with `rows + b`
-  /// rows of `lower` (the last b zero); 1/D at inv_diag[r lanes + j].
-  void (*lane_solve)(int b, int rows, const double* lower, const double* inv_diag, double* x);
+  /// rows of `lower` (the last b zero); 1/D at inv_diag[r lanes + j]. rhs and x distinct.
+  void (*lane_solve)(int b, int rows, const double* lower, const double* inv_diag, const double* rhs,
+                     double* x);
   /// x[r lanes + j] -= sum_q g[(r b + q) lanes + j] side[q lanes + j] for r < rows: the spike
   /// correction of BandedPartitionedLdlt (the separators' values `side` seen by each lane).
   void (*spike_correct)(int b, int rows, const double* g, const double* side, double* x);
-  /// Predictors up, vp and base = alpha r0 - (1+alpha)(K0 up + bR K0 vp + aR M vp), copied
-  /// into a0.
+  /// Predictors up, vp and base = alpha r0 - (1+alpha)(K0 up + bR K0 vp + aR M vp).
   void (*predict)(const StepPass& p);
-  /// Newmark corrector from a1 (in a0): u, v, a; K0 a1 = (S0 a1 - cm1 M a1) / ck from S0 a1
+  /// Newmark corrector from a1 (in a): u, v; K0 a1 = (S0 a1 - cm1 M a1) / ck from S0 a1
   /// (in base) advances ku, kv; r <- (alpha r - M a1) / (1 + alpha). Returns a sum that is
   /// finite if and only if every new u and v is.
   double (*correct)(const StepPass& p);
   /// correct, then at once predict for the next step on the new state (lumped mass only); the
-  /// caller adds the sparse changes of r made after the corrector to base and a0 (times alpha).
+  /// caller adds the sparse changes of r made after the corrector to base (times alpha).
   double (*correct_predict)(const StepPass& p);
 };
 

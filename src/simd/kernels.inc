@@ -11,10 +11,11 @@ constexpr int kLanes = PANTOSIM_SIMD_LANES;
 // recurrence the term in row r - 1 is subtracted last, alone, so the dependency chain from one
 // row to the next is one multiply and one subtraction), scaling by 1/D, then backward
 // substitution in dot-product form: x_r = z_r - sum_{t=1..B} L(r + t, r) x_{r+t}, with
-// L(r + t, r) at entry B - t of row r + t. x in the lane layout.
+// L(r + t, r) at entry B - t of row r + t. Right-hand side `rhs` and solution `x` (distinct)
+// in the lane layout.
 template <int B>
 void solve_fixed(int rows, const double* __restrict lower, const double* __restrict inv_diag,
-                 double* __restrict x) {
+                 const double* __restrict rhs, double* __restrict x) {
   constexpr int P = kLanes;
   double w[B][P];
   for (int t = 0; t < B; ++t) {
@@ -23,8 +24,9 @@ void solve_fixed(int rows, const double* __restrict lower, const double* __restr
   for (int r = 0; r < rows; ++r) {
     const double* l = lower + static_cast<long>(r) * B * P;
     double* xr = x + static_cast<long>(r) * P;
+    const double* fr = rhs + static_cast<long>(r) * P;
     double s[P];
-    for (int j = 0; j < P; ++j) s[j] = xr[j];
+    for (int j = 0; j < P; ++j) s[j] = fr[j];
     for (int t = 0; t < B - 1; ++t) {
       for (int j = 0; j < P; ++j) s[j] -= l[t * P + j] * w[t][j];
     }
@@ -64,8 +66,9 @@ void solve_fixed(int rows, const double* __restrict lower, const double* __restr
 
 // Any bandwidth (slower: the window is not in registers).
 void solve_generic(int b, int rows, const double* __restrict lower, const double* __restrict inv_diag,
-                   double* __restrict x) {
+                   const double* __restrict rhs, double* __restrict x) {
   constexpr int P = kLanes;
+  for (long i = 0; i < static_cast<long>(rows) * P; ++i) x[i] = rhs[i];
   for (int r = 0; r < rows; ++r) {
     const double* l = lower + static_cast<long>(r) * b * P;
     double s[P];
@@ -91,18 +94,18 @@ void solve_generic(int b, int rows, const double* __restrict lower, const double
   }
 }
 
-void lane_solve(int b, int rows, const double* lower, const double* inv_diag, double* x) {
+void lane_solve(int b, int rows, const double* lower, const double* inv_diag, const double* rhs, double* x) {
   switch (b) {
-    case 1: solve_fixed<1>(rows, lower, inv_diag, x); break;
-    case 2: solve_fixed<2>(rows, lower, inv_diag, x); break;
-    case 3: solve_fixed<3>(rows, lower, inv_diag, x); break;
-    case 4: solve_fixed<4>(rows, lower, inv_diag, x); break;
-    case 5: solve_fixed<5>(rows, lower, inv_diag, x); break;
-    case 6: solve_fixed<6>(rows, lower, inv_diag, x); break;
-    case 7: solve_fixed<7>(rows, lower, inv_diag, x); break;
-    case 8: solve_fixed<8>(rows, lower, inv_diag, x); break;
-    case 9: solve_fixed<9>(rows, lower, inv_diag, x); break;
-    default: solve_generic(b, rows, lower, inv_diag, x); break;
+    case 1: solve_fixed<1>(rows, lower, inv_diag, rhs, x); break;
+    case 2: solve_fixed<2>(rows, lower, inv_diag, rhs, x); break;
+    case 3: solve_fixed<3>(rows, lower, inv_diag, rhs, x); break;
+    case 4: solve_fixed<4>(rows, lower, inv_diag, rhs, x); break;
+    case 5: solve_fixed<5>(rows, lower, inv_diag, rhs, x); break;
+    case 6: solve_fixed<6>(rows, lower, inv_diag, rhs, x); break;
+    case 7: solve_fixed<7>(rows, lower, inv_diag, rhs, x); break;
+    case 8: solve_fixed<8>(rows, lower, inv_diag, rhs, x); break;
+    case 9: solve_fixed<9>(rows, lower, inv_diag, rhs, x); break;
+    default: solve_generic(b, rows, lower, inv_diag, rhs, x); break;
   }
 }
 
@@ -127,7 +130,7 @@ template <bool kLumped>
 void predict_loop(int n, const StepPass& c, const double* __restrict u, const double* __restrict v,
                   const double* __restrict a, const double* __restrict ku, const double* __restrict kv,
                   const double* __restrict mv, const double* __restrict r0, double* __restrict up,
-                  double* __restrict vp, double* __restrict base, double* __restrict a0) {
+                  double* __restrict vp, double* __restrict base) {
   for (int i = 0; i < n; ++i) {
     const double vpi = v[i] + c.cvel * a[i];
     up[i] = u[i] + c.dt * v[i] + c.cu * a[i];
@@ -135,7 +138,6 @@ void predict_loop(int n, const StepPass& c, const double* __restrict u, const do
     const double mvp = kLumped ? mv[i] * vpi : mv[i];
     const double bi = c.al * r0[i] - (1.0 + c.al) * (ku[i] + c.bR * kv[i] + c.aR * mvp);
     base[i] = bi;
-    a0[i] = bi;
   }
 }
 
@@ -144,7 +146,7 @@ void predict_loop(int n, const StepPass& c, const double* __restrict u, const do
 template <bool kLumped>
 double correct_loop(int n, const StepPass& c, const double* __restrict a0, const double* __restrict up,
                     const double* __restrict vp, const double* __restrict s0a, const double* __restrict ma,
-                    double* __restrict u, double* __restrict v, double* __restrict a, double* __restrict ku,
+                    double* __restrict u, double* __restrict v, double* __restrict ku,
                     double* __restrict kv, double* __restrict r) {
   constexpr int P = kLanes;
   double finite[P];
@@ -160,7 +162,6 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0, const
       const double vk = vp[k] + c.gv * a1;
       u[k] = uk;
       v[k] = vk;
-      a[k] = a1;
       ku[k] += c.dt * kv[k] + c.c_up * ka;
       kv[k] += c.c_vp * ka;
       r[k] = (c.al * r[k] - ma1) * c.inv_1pal;
@@ -173,7 +174,6 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0, const
     const double ka = (s0a[i] - c.cm1 * ma1) * c.inv_ck;
     u[i] = up[i] + c.bu * a1;
     v[i] = vp[i] + c.gv * a1;
-    a[i] = a1;
     ku[i] += c.dt * kv[i] + c.c_up * ka;
     kv[i] += c.c_vp * ka;
     r[i] = (c.al * r[i] - ma1) * c.inv_1pal;
@@ -186,10 +186,10 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0, const
 
 // correct_loop<true>, then at once the next step's predict_loop<true> on the new state (one
 // pass over memory instead of two). The caller adds the sparse changes of r made after the
-// corrector to base and a0.
-double correct_predict_loop(int n, const StepPass& c, double* __restrict a0, double* __restrict up,
+// corrector to base.
+double correct_predict_loop(int n, const StepPass& c, const double* __restrict a0, double* __restrict up,
                             double* __restrict vp, double* __restrict base, const double* __restrict m,
-                            double* __restrict u, double* __restrict v, double* __restrict a,
+                            double* __restrict u, double* __restrict v,
                             double* __restrict ku, double* __restrict kv, double* __restrict r) {
   constexpr int P = kLanes;
   double finite[P];
@@ -207,7 +207,6 @@ double correct_predict_loop(int n, const StepPass& c, double* __restrict a0, dou
       const double vk = vp[k] + c.gv * a1;
       u[k] = uk;
       v[k] = vk;
-      a[k] = a1;
       const double kvk = kv[k];
       const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
       const double kvn = kvk + c.c_vp * ka;
@@ -221,7 +220,6 @@ double correct_predict_loop(int n, const StepPass& c, double* __restrict a0, dou
       vp[k] = vpk;
       const double bk = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * m[k] * vpk);
       base[k] = bk;
-      a0[k] = bk;
       finite[j] += 0.0 * uk + 0.0 * vk;
     }
   }
@@ -235,7 +233,6 @@ double correct_predict_loop(int n, const StepPass& c, double* __restrict a0, dou
       const double vk = vp[k] + c.gv * a1;
       u[k] = uk;
       v[k] = vk;
-      a[k] = a1;
       const double kvk = kv[k];
       const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
       const double kvn = kvk + c.c_vp * ka;
@@ -249,7 +246,6 @@ double correct_predict_loop(int n, const StepPass& c, double* __restrict a0, dou
       vp[k] = vpk;
       const double bk = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * m[k] * vpk);
       base[k] = bk;
-      a0[k] = bk;
       finite[0] += 0.0 * uk + 0.0 * vk;
     }
   }
@@ -259,20 +255,20 @@ double correct_predict_loop(int n, const StepPass& c, double* __restrict a0, dou
 }
 
 double correct_predict(const StepPass& p) {
-  return correct_predict_loop(p.n, p, p.a0, p.up, p.vp, p.base, p.mass, p.u, p.v, p.a, p.ku, p.kv, p.r);
+  return correct_predict_loop(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.ku, p.kv, p.r);
 }
 
 void predict(const StepPass& p) {
   if (p.lumped) {
-    predict_loop<true>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base, p.a0);
+    predict_loop<true>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base);
   } else {
-    predict_loop<false>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base, p.a0);
+    predict_loop<false>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base);
   }
 }
 
 double correct(const StepPass& p) {
-  return p.lumped ? correct_loop<true>(p.n, p, p.a0, p.up, p.vp, p.base, p.mass, p.u, p.v, p.a, p.ku, p.kv, p.r)
-                  : correct_loop<false>(p.n, p, p.a0, p.up, p.vp, p.base, p.mass, p.u, p.v, p.a, p.ku, p.kv, p.r);
+  return p.lumped ? correct_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.ku, p.kv, p.r)
+                  : correct_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.ku, p.kv, p.r);
 }
 
 }  // namespace

@@ -338,6 +338,7 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
   // Room for every dropper slack at once with long responses, so that fe_step() does not allocate.
   d.solver.reserve(static_cast<int>(D), 512L * static_cast<long>(D));
   d.update_coefficient.assign(D, 0.0);
+  d.dropper_applied.assign(D, 0.0);
   update_solver(d);
 
   // Pantographs.
@@ -352,7 +353,7 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
   d.panto_state = Eigen::VectorXd::Zero(num_states);
   d.panto_rate = Eigen::VectorXd::Zero(num_states);
   d.u = d.v = d.a = d.internal = d.stiffness_up = d.stiffness_vp = Eigen::VectorXd::Zero(stored_size);
-  d.up = d.vp = d.rhs_base = d.rhs = d.a0 = Eigen::VectorXd::Zero(stored_size);
+  d.up = d.vp = d.rhs_base = d.rhs = Eigen::VectorXd::Zero(stored_size);
   d.work = Eigen::VectorXd::Zero(n);
   d.scratch = Eigen::VectorXd::Zero(std::max(n, num_states));
   d.response.assign(static_cast<size_t>(P), Eigen::VectorXd::Zero(n));
@@ -492,8 +493,8 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
 
   // Predictors, and rhs_base = alpha r0 - (1+alpha) r(up, vp) - alpha f0 (+ (1+alpha) f1
   // through the responses), r(up, vp) = K0 (up + bR vp) + aR M vp, with K0 up and K0 vp from
-  // the recursion (exact products at step 0 and every kStiffnessResync steps). a0 starts as a
-  // copy of rhs_base.
+  // the recursion (exact products at step 0 and every kStiffnessResync steps). The solve then
+  // writes a1 into a (the acceleration at the start of the step is only needed by the predictor).
   const simd::Kernels& kernels = simd::simd_kernels();
   simd::StepPass sc{};
   sc.n = n;
@@ -520,8 +521,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   sc.up = up;
   sc.vp = vp;
   sc.base = base;
-  sc.a0 = d.a0.data();
-  double* a0 = sc.a0;
+  double* a0 = a;  // the solved a1
   if (d.lumped) sc.mass = d.mass_diagonal.data();
   if (!d.predicted) {
     if (d.step_index % kStiffnessResync == 0) {
@@ -547,7 +547,6 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
         const int dof = c.stored[static_cast<size_t>(j)];
         if (dof < 0) continue;
         base[dof] -= al * d.contact_force(p) * c.shape[static_cast<size_t>(j)];
-        a0[dof] = base[dof];
       }
     }
   }
@@ -562,16 +561,24 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   d.trial_slack = d.slack;
   if (d.trial_slack != d.factored_slack) update_solver(d);
   bool settled = false;
+  // The slack corrections at the predictor go into rhs_base itself (the solve reads it); a
+  // pass with other dropper states first takes the previous pass's back out.
+  const auto apply_corrections = [&](double sign) {
+    for (size_t k = 0; k < D; ++k) {
+      const double c = d.dropper_applied[k];
+      if (c == 0.0) continue;
+      if (d.dropper_upper_stored[k] >= 0) base[d.dropper_upper_stored[k]] -= sign * c;
+      if (d.dropper_lower_stored[k] >= 0) base[d.dropper_lower_stored[k]] += sign * c;
+    }
+  };
   for (int pass = 1; pass <= d.max_iterations; ++pass) {
     // Right-hand side with the slack corrections at the predictor, and the free solve.
-    if (pass > 1) std::copy(base, base + n, a0);
+    if (pass > 1) apply_corrections(-1.0);
     for (size_t k = 0; k < D; ++k) {
-      const double c = dropper_correction(d, k, d.up, d.trial_slack[k] != 0);
-      if (c == 0.0) continue;
-      if (d.dropper_upper_stored[k] >= 0) a0[d.dropper_upper_stored[k]] -= (1.0 + al) * c;
-      if (d.dropper_lower_stored[k] >= 0) a0[d.dropper_lower_stored[k]] += (1.0 + al) * c;
+      d.dropper_applied[k] = (1.0 + al) * dropper_correction(d, k, d.up, d.trial_slack[k] != 0);
     }
-    d.solver.solve_stored(a0);
+    apply_corrections(1.0);
+    d.solver.solve_stored(base, a0);
     ++d.statistics.solves;
     // Local responses to unit contact loads and the compliance between contact points.
     for (int p = 0; p < P; ++p) {
@@ -589,8 +596,8 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       }
       d.solver.solve_local(idx, val, count, kLocalTolerance, s.data(), d.work.data(),
                            d.response_first[static_cast<size_t>(p)], d.response_last[static_cast<size_t>(p)]);
-      d.height0(p) = contact_value(c, d.up) + be * dt * dt * contact_value(c, d.a0);
-      d.velocity0(p) = contact_value(c, d.vp) + ga * dt * contact_value(c, d.a0);
+      d.height0(p) = contact_value(c, d.up) + be * dt * dt * contact_value(c, d.a);
+      d.velocity0(p) = contact_value(c, d.vp) + ga * dt * contact_value(c, d.a);
     }
     for (int p = 0; p < P; ++p) {
       for (int q = 0; q < P; ++q) {
@@ -635,7 +642,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     d.trial_slack = d.factored_slack;  // the last solve was made with the solver's states
   }
 
-  // Accept: a1 = a0 + (1+alpha) sum_p F_p s_p (in a0), then the Newmark updates.
+  // Accept: a1 = a0 + (1+alpha) sum_p F_p s_p (in a), then the Newmark updates.
   for (int p = 0; p < P; ++p) {
     const double f = (1.0 + al) * d.z(num_states + p);
     const double* s = d.response[static_cast<size_t>(p)].data();
@@ -643,19 +650,19 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       a0[d.storage[static_cast<size_t>(i)]] += f * s[i];
     }
   }
-  // S0 a1 = rhs - (S - S0) a1: rhs_base plus the sparse parts of the solved right-hand side
-  // (slack corrections, contact loads) minus the slack droppers' change of S. Then
-  // K0 a1 = (S0 a1 - (1 + cm) M a1) / ck advances K0 up and K0 vp to the next predictors.
+  // S0 a1 = rhs - (S - S0) a1: rhs_base (which holds the slack corrections of the last solve,
+  // made with the solver's states) plus the contact loads, minus the slack droppers' change of
+  // S. Then K0 a1 = (S0 a1 - (1 + cm) M a1) / ck advances K0 up and K0 vp to the next
+  // predictors.
   const double slack_scale = (1.0 + al) * be * dt * dt;
   for (size_t k = 0; k < D; ++k) {
-    const bool s = d.factored_slack[k] != 0;
+    if (!d.factored_slack[k]) continue;
     const int iu = d.dropper_upper_stored[k];
     const int il = d.dropper_lower_stored[k];
-    const double c = (1.0 + al) * dropper_correction(d, k, d.up, s);
-    double change = 0.0;
-    if (s) change = slack_scale * (d.dropper_kc[k] - d.dropper_k[k]) * ((iu >= 0 ? a0[iu] : 0.0) - (il >= 0 ? a0[il] : 0.0));
-    if (iu >= 0) base[iu] -= c + change;
-    if (il >= 0) base[il] += c + change;
+    const double change = slack_scale * (d.dropper_kc[k] - d.dropper_k[k]) *
+                          ((iu >= 0 ? a0[iu] : 0.0) - (il >= 0 ? a0[il] : 0.0));
+    if (iu >= 0) base[iu] -= change;
+    if (il >= 0) base[il] += change;
   }
   for (int p = 0; p < P; ++p) {
     const FeContactPoint& c = d.next_contact[static_cast<size_t>(p)];
@@ -674,14 +681,11 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   const double finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
   d.predicted = fuse;
   double* r = d.internal.data();
-  // HHT: the contact loads in r; a fused predictor saw r without them, so base and a0 get
-  // alpha times the change.
+  // HHT: the contact loads in r; a fused predictor saw r without them, so base gets alpha
+  // times the change.
   const auto add_to_r = [&](int dof, double value) {
     r[dof] += value;
-    if (fuse) {
-      base[dof] += al * value;
-      a0[dof] = base[dof];
-    }
+    if (fuse) base[dof] += al * value;
   };
   if (al != 0.0) {
     for (int p = 0; p < P; ++p) {

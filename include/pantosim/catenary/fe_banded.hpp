@@ -131,9 +131,9 @@ class BandedPartitionedLdlt {
   int storage_size() const { return partitioned_ ? rows_ * lanes_ + (lanes_ - 1) * b_ : n_; }
   /// Where unknown i (natural order) is stored.
   int storage_index(int i) const;
-  /// x <- A^{-1} x with x in the storage order (length storage_size(), padding zero on entry;
-  /// it stays zero). Does not allocate.
-  void solve_stored(double* x) const;
+  /// x = A^{-1} rhs with both in the storage order (length storage_size(); padding zero in rhs,
+  /// and then in x), rhs and x distinct. Does not allocate.
+  void solve_stored(const double* rhs, double* x) const;
 
  private:
   int n_ = 0;
@@ -151,7 +151,7 @@ class BandedPartitionedLdlt {
   BandedLdlt block_factor_;           ///< scratch of factor()
   std::vector<double> lane_lower_;    ///< (rows_ + b) b lanes, interleaved (simd/kernels.hpp)
   std::vector<double> lane_inv_diag_; ///< rows_ lanes
-  mutable std::vector<double> stored_x_;  ///< storage_size(), scratch of solve()
+  mutable std::vector<double> stored_rhs_, stored_x_;  ///< storage_size(), scratch of solve()
   std::vector<int> storage_;          ///< storage_index() of every unknown
   // Couplings A(i, g) of separator rows g to interior rows i (storage index): row g's entries
   // at [coupling_begin_[s], coupling_begin_[s + 1]) for separator unknown s.
@@ -197,8 +197,9 @@ class BandedUpdatedSolver {
   int updates() const { return static_cast<int>(term_upper_.size()); }
   /// x <- (A + updates)^{-1} x, x of length n. Does not allocate.
   void solve(double* x) const;
-  /// The same in the partitioned factor's storage order (BandedPartitionedLdlt::solve_stored).
-  void solve_stored(double* x) const;
+  /// x = (A + updates)^{-1} rhs in the partitioned factor's storage order
+  /// (BandedPartitionedLdlt::solve_stored).
+  void solve_stored(const double* rhs, double* x) const;
   int storage_size() const { return full_.storage_size(); }
   int storage_index(int i) const { return full_.storage_index(i); }
   /// As BandedLdlt::solve_local, for the updated matrix: writes x into `out` over the returned

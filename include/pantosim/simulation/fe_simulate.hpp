@@ -87,6 +87,7 @@ struct FeSimulationData {
   std::vector<unsigned char> trial_slack;    ///< state assumed for the step being solved
   std::vector<unsigned char> factored_slack; ///< state the solver's updates were made for
   std::vector<double> update_coefficient;    ///< per dropper, its term in the solver (scratch)
+  std::vector<double> dropper_applied;       ///< N, slack correction (1+alpha) c_d in rhs_base now
 
   // Output sampling.
   std::vector<std::vector<int>> snapshot_element;  ///< [wire][point], -1 = off the wire
@@ -104,9 +105,9 @@ struct FeSimulationData {
   // exact again from u, v, a every kStiffnessResync steps, and at step 0 (tests may set the
   // state after preparation).
   Eigen::VectorXd stiffness_up, stiffness_vp;  ///< stored
-  Eigen::VectorXd up, vp, rhs_base, rhs, a0;   ///< stored step buffers
+  Eigen::VectorXd up, vp, rhs_base, rhs;       ///< stored step buffers
   Eigen::VectorXd scratch, work;               ///< model order, step buffers
-  /// up, vp, rhs_base and a0 already hold the next step's predictors (computed in the
+  /// up, vp and rhs_base already hold the next step's predictors (computed in the
   /// previous step's corrector pass); a test that changes u, v or a between steps must clear it.
   bool predicted = false;
   std::vector<Eigen::VectorXd> response;  ///< per pantograph, S^{-1} n_p (local, model order)
