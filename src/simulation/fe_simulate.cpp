@@ -97,19 +97,13 @@ double contact_response(const FeContactPoint& c, const Eigen::VectorXd& x) {
   return s;
 }
 
-// K0 x for a stored x into a stored y, through the model-order product.
-void stiffness_times(FeSimulationData& d, const double* x, double* y) {
+// y = A x for stored x and y, through the model-order product of `matrix` (K0 by rows, or a
+// consistent M).
+template <class Matrix>
+void stored_product(FeSimulationData& d, const Matrix& matrix, const double* x, double* y) {
   const int n = static_cast<int>(d.storage.size());
   for (int i = 0; i < n; ++i) d.natural_in(i) = x[d.storage[static_cast<size_t>(i)]];
-  d.stiffness_rows.multiply(d.natural_in.data(), d.natural_out.data());
-  for (int i = 0; i < n; ++i) y[d.storage[static_cast<size_t>(i)]] = d.natural_out(i);
-}
-
-// M x (consistent mass) for a stored x into a stored y.
-void consistent_mass_times(FeSimulationData& d, const double* x, double* y) {
-  const int n = static_cast<int>(d.storage.size());
-  for (int i = 0; i < n; ++i) d.natural_in(i) = x[d.storage[static_cast<size_t>(i)]];
-  d.mass.multiply(d.natural_in.data(), d.natural_out.data());
+  matrix.multiply(d.natural_in.data(), d.natural_out.data());
   for (int i = 0; i < n; ++i) y[d.storage[static_cast<size_t>(i)]] = d.natural_out(i);
 }
 
@@ -521,7 +515,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
   sc.up = up;
   sc.vp = vp;
   sc.base = base;
-  double* a0 = a;  // the solved a1
+  double* a1 = a;  // where the solve writes a1
   if (d.lumped) sc.mass = d.mass_diagonal.data();
   if (!d.predicted) {
     if (d.step_index % kStiffnessResync == 0) {
@@ -529,12 +523,12 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
         up[i] = u[i] + dt * v[i] + sc.cu * a[i];
         vp[i] = v[i] + sc.cvel * a[i];
       }
-      stiffness_times(d, up, sc.ku);
-      stiffness_times(d, vp, sc.kv);
+      stored_product(d, d.stiffness_rows, up, sc.ku);
+      stored_product(d, d.stiffness_rows, vp, sc.kv);
     }
     if (!d.lumped) {
       for (int i = 0; i < n; ++i) vp[i] = v[i] + sc.cvel * a[i];
-      consistent_mass_times(d, vp, rhs);
+      stored_product(d, d.mass, vp, rhs);
       sc.mass = rhs;
     }
     kernels.predict(sc);
@@ -578,7 +572,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
       d.dropper_applied[k] = (1.0 + al) * dropper_correction(d, k, d.up, d.trial_slack[k] != 0);
     }
     apply_corrections(1.0);
-    d.solver.solve_stored(base, a0);
+    d.solver.solve_stored(base, a1);
     ++d.statistics.solves;
     // Local responses to unit contact loads and the compliance between contact points.
     for (int p = 0; p < P; ++p) {
@@ -619,7 +613,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
         const int dof = side == 0 ? d.dropper_upper[k] : d.dropper_lower[k];
         if (dof < 0) continue;
         const int at_dof = side == 0 ? d.dropper_upper_stored[k] : d.dropper_lower_stored[k];
-        double acc = a0[at_dof];
+        double acc = a1[at_dof];
         for (int p = 0; p < P; ++p) acc += (1.0 + al) * d.z(num_states + p) * d.response[static_cast<size_t>(p)](dof);
         const double disp = up[at_dof] + be * dt * dt * acc;
         delta += side == 0 ? disp : -disp;
@@ -642,12 +636,12 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     d.trial_slack = d.factored_slack;  // the last solve was made with the solver's states
   }
 
-  // Accept: a1 = a0 + (1+alpha) sum_p F_p s_p (in a), then the Newmark updates.
+  // Accept: a1 = the free solution + (1+alpha) sum_p F_p s_p (in place), then the Newmark updates.
   for (int p = 0; p < P; ++p) {
     const double f = (1.0 + al) * d.z(num_states + p);
     const double* s = d.response[static_cast<size_t>(p)].data();
     for (int i = d.response_first[static_cast<size_t>(p)]; i <= d.response_last[static_cast<size_t>(p)]; ++i) {
-      a0[d.storage[static_cast<size_t>(i)]] += f * s[i];
+      a1[d.storage[static_cast<size_t>(i)]] += f * s[i];
     }
   }
   // S0 a1 = rhs - (S - S0) a1: rhs_base (which holds the slack corrections of the last solve,
@@ -660,7 +654,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     const int iu = d.dropper_upper_stored[k];
     const int il = d.dropper_lower_stored[k];
     const double change = slack_scale * (d.dropper_kc[k] - d.dropper_k[k]) *
-                          ((iu >= 0 ? a0[iu] : 0.0) - (il >= 0 ? a0[il] : 0.0));
+                          ((iu >= 0 ? a1[iu] : 0.0) - (il >= 0 ? a1[il] : 0.0));
     if (iu >= 0) base[iu] -= change;
     if (il >= 0) base[il] += change;
   }
@@ -672,7 +666,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     }
   }
   if (!d.lumped) {
-    consistent_mass_times(d, a0, rhs);
+    stored_product(d, d.mass, a1, rhs);
     sc.mass = rhs;
   }
   // With a lumped mass the next step's predictors come out of the same pass, except before a

@@ -1,5 +1,5 @@
 // The FE time step must not allocate (house habit 1), including the steps where droppers go
-// slack or taut and the iteration matrix is re-factorised: count operator new during fe_step()
+// slack or taut and the solver takes its low-rank updates: count operator new during fe_step()
 // (the counting allocator: tests/support/allocation_counter.hpp).
 
 #include <gtest/gtest.h>
