@@ -107,11 +107,11 @@ class BandedLdlt {
 /// of the interiors, and each interior is corrected by its spikes (its response to the
 /// separators next to it), kept only where they exceed 2^-60 of their peak: the matrices of
 /// the FE step have fast-decaying inverses, so the spikes are a few dozen rows long.
-/// Results agree with BandedLdlt to round-off. Falls back to it for small n.
+/// Results agree with BandedLdlt to round-off. Falls back to it for small n. The solves use
+/// scratch held by the object: one object must not be solved from two threads at once.
 class BandedPartitionedLdlt {
  public:
-  /// Factorise; returns false if the matrix is not positive definite. Allocates only the
-  /// first time (or when the size changes).
+  /// Factorise (allocates); returns false if the matrix is not positive definite.
   /// `variant` names the SIMD kernels to use (one of available_simd_variants(); empty: the
   /// default, simd_variant()).
   bool factor(const BandedMatrix& a, std::string_view variant = {});
