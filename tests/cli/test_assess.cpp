@@ -3,8 +3,6 @@
 /// JSON, exit codes and errors are checked, and its raw-force figures are checked against
 /// `pantosim run` over the same window (two code paths, one answer).
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -17,6 +15,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_process.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,63 +25,21 @@ using nlohmann::json;
 const std::string kThesisDir = std::string(PANTOSIM_SOURCE_DIR) + "/cases/thesis/";
 const std::string kProto1 = kThesisDir + "proto1-200.toml";
 
-struct Output {
-  int exit_code = -1;
-  std::string out;                    ///< stdout
-  std::string err;                    ///< stderr
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
-}
+using Output = pantosim::test::CliOutput;
+using pantosim::test::shell_quote;
 
 /// Every test runs the binary in its own empty work directory.
-class CliAssess : public ::testing::Test {
+class CliAssess : public pantosim::test::CliFixture {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() /
-            fmt::format("pantosim-assess-{}-{}", ::getpid(), info->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "work");
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(root_);
-  }
-
-  /// Run `pantosim ARGS` (ARGS as shell words) in the work directory.
-  Output pantosim(const std::string& args) const {
-    const fs::path err_file = root_ / "stderr.txt";
-    const std::string command =
-        fmt::format("cd {} && {} {} 2>{}", quote((root_ / "work").string()), quote(PANTOSIM_CLI),
-                    args, quote(err_file.string()));
-    Output o;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return o;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) o.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(err_file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    o.err = text.str();
-    return o;
-  }
-
   /// A case on the thesis baseline with Prototype #1 at 200 km/h and no [run.window].
   std::string case_without_window() const {
-    const fs::path file = root_ / "work" / "no-window.toml";
+    const fs::path file = work_ / "no-window.toml";
     std::ofstream(file) << fmt::format(
         "include = [{}]\n\n[[pantographs]]\nfile = {}\n\n[run]\nspeed_kmh = 200.0\n",
         json(kThesisDir + "baseline-copper.toml").dump(),
         json(kThesisDir + "prototype-1.toml").dump());
     return file.string();
   }
-
-  fs::path root_;
 };
 
 const json& criterion(const json& verdict, const std::string& id) {
@@ -92,7 +50,7 @@ const json& criterion(const json& verdict, const std::string& id) {
 }
 
 TEST_F(CliAssess, TableHasEveryFigureAndAVerdictPerCriterion) {
-  const Output o = pantosim("assess " + quote(kProto1));
+  const Output o = pantosim("assess " + shell_quote(kProto1));
   ASSERT_EQ(o.exit_code, 0) << o.err;
   for (const char* label :
        {"mean Fm", "std sigma", "statistical max", "statistical min", "max, filtered",
@@ -107,7 +65,7 @@ TEST_F(CliAssess, TableHasEveryFigureAndAVerdictPerCriterion) {
 }
 
 TEST_F(CliAssess, JsonIsConsistentAndAgreesWithRun) {
-  const Output o = pantosim("assess " + quote(kProto1) + " --json");
+  const Output o = pantosim("assess " + shell_quote(kProto1) + " --json");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const json doc = json::parse(o.out);
   EXPECT_EQ(doc.at("window").at("source"), "case");
@@ -139,7 +97,7 @@ TEST_F(CliAssess, JsonIsConsistentAndAgreesWithRun) {
   EXPECT_LT(s.at("max_support_uplift_m").get<double>(), 0.2);
 
   // The raw figures are the thesis statistics of `pantosim run` over the same window.
-  const Output r = pantosim("run " + quote(kProto1) + " --json --quiet");
+  const Output r = pantosim("run " + shell_quote(kProto1) + " --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json run = json::parse(r.out);
   const json& contact = run.at("contact");
@@ -155,7 +113,7 @@ TEST_F(CliAssess, JsonIsConsistentAndAgreesWithRun) {
 }
 
 TEST_F(CliAssess, CentralSpansWhenTheCaseHasNoWindow) {
-  const Output o = pantosim("assess " + quote(case_without_window()) + " --json");
+  const Output o = pantosim("assess " + shell_quote(case_without_window()) + " --json");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const json doc = json::parse(o.out);
   EXPECT_EQ(doc.at("window").at("source"), "central_spans");
@@ -168,18 +126,18 @@ TEST_F(CliAssess, CentralSpansWhenTheCaseHasNoWindow) {
   EXPECT_GT(s.at("window_start_m").get<double>(), 76.0);
   EXPECT_LT(s.at("window_end_m").get<double>(), 152.5);
   // The table names where the window came from.
-  const Output table = pantosim("assess " + quote(case_without_window()));
+  const Output table = pantosim("assess " + shell_quote(case_without_window()));
   EXPECT_NE(table.out.find("central spans: 1 span skipped at each end"), std::string::npos)
       << table.out;
   // Three spans: skipping two at each end leaves none.
-  const Output bad = pantosim("assess " + quote(case_without_window()) + " --edge-spans 2");
+  const Output bad = pantosim("assess " + shell_quote(case_without_window()) + " --edge-spans 2");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--edge-spans"), std::string::npos) << bad.err;
   EXPECT_TRUE(bad.out.empty());
 }
 
 TEST_F(CliAssess, OptionsChangeTheFilterAndTheLimits) {
-  const Output o = pantosim("assess " + quote(kProto1) +
+  const Output o = pantosim("assess " + shell_quote(kProto1) +
                             " --json --cutoff-hz 2 --filter-order 6 --arc-ms 8 "
                             "--force-tolerance 25");
   ASSERT_EQ(o.exit_code, 0) << o.err;
@@ -199,23 +157,23 @@ TEST_F(CliAssess, OptionsChangeTheFilterAndTheLimits) {
 
 TEST_F(CliAssess, CoarseSamplingAndBadOptionsAreBadInput) {
   // 30 ms between samples is under 2.5 x 20 Hz: named by its key and line, before any run.
-  const Output coarse = pantosim("assess " + quote(kProto1) + " --set run.output_interval_s=0.03");
+  const Output coarse = pantosim("assess " + shell_quote(kProto1) + " --set run.output_interval_s=0.03");
   EXPECT_EQ(coarse.exit_code, 2);
   EXPECT_NE(coarse.err.find("run.output_interval_s"), std::string::npos) << coarse.err;
   EXPECT_NE(coarse.err.find("0.02 s"), std::string::npos) << coarse.err;
   EXPECT_TRUE(coarse.out.empty());
   // 20 ms exactly is enough.
-  EXPECT_EQ(pantosim("assess " + quote(kProto1) + " --set run.output_interval_s=0.02 --json")
+  EXPECT_EQ(pantosim("assess " + shell_quote(kProto1) + " --set run.output_interval_s=0.02 --json")
                 .exit_code,
             0);
   for (const char* args : {"--cutoff-hz 0", "--filter-order 0", "--filter-order 17",
                            "--arc-ms -1", "--force-tolerance -5", "--edge-spans -1"}) {
-    const Output o = pantosim("assess " + quote(kProto1) + " " + args);
+    const Output o = pantosim("assess " + shell_quote(kProto1) + " " + args);
     EXPECT_EQ(o.exit_code, 2) << args;
     EXPECT_NE(o.err.find("pantosim: error:"), std::string::npos) << args << ": " << o.err;
   }
   // 600 Hz cannot be filtered from 1 kHz samples.
-  const Output high = pantosim("assess " + quote(kProto1) + " --cutoff-hz 600");
+  const Output high = pantosim("assess " + shell_quote(kProto1) + " --cutoff-hz 600");
   EXPECT_EQ(high.exit_code, 2);
   EXPECT_EQ(pantosim("assess").exit_code, 2);  // the case is required
   EXPECT_EQ(pantosim("assess no-such-file.toml").exit_code, 2);

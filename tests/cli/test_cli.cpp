@@ -3,8 +3,6 @@
 /// directory and its exit code, stdout, stderr and files are checked. The thesis cases run in
 /// milliseconds, so the whole file takes a few seconds.
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -20,6 +18,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_process.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,25 +29,9 @@ const std::string kSourceDir = PANTOSIM_SOURCE_DIR;
 const std::string kThesis = kSourceDir + "/cases/thesis/";
 const std::string kProto1 = kThesis + "proto1-200.toml";
 
-/// What one call of the binary gave.
-struct Output {
-  int exit_code = -1;
-  std::string out;                    ///< stdout
-  std::string err;                    ///< stderr
-};
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using Output = pantosim::test::CliOutput;
+using pantosim::test::read_text;
+using pantosim::test::shell_quote;
 
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 
@@ -62,46 +46,7 @@ std::map<std::string, std::string> directory_contents(const fs::path& dir) {
 }
 
 /// Every test runs the binary in its own empty work directory; stderr is captured beside it.
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() /
-            fmt::format("pantosim-cli-{}-{}", ::getpid(), info->name());
-    fs::remove_all(root_);
-    work_ = root_ / "work";
-    fs::create_directories(work_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(root_);
-  }
-
-  /// Run `pantosim ARGS` (ARGS as shell words) in the work directory.
-  Output pantosim(const std::string& args) const {
-    const fs::path err_file = root_ / "stderr.txt";
-    const std::string command = fmt::format("cd {} && {} {} 2>{}", shell_quote(work_.string()),
-                                            shell_quote(PANTOSIM_CLI), args,
-                                            shell_quote(err_file.string()));
-    Output o;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return o;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) o.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    o.err = read_text(err_file);
-    return o;
-  }
-
-  /// Write a file into the work directory; returns its name.
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(work_ / name) << text;
-    return name;
-  }
-
-  fs::path root_;
-  fs::path work_;
-};
+class Cli : public pantosim::test::CliFixture {};
 
 /// A case on the thesis baseline whose messenger tension is negative; `line` receives the line
 /// of the bad value.

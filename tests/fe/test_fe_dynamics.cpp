@@ -156,24 +156,7 @@ TEST(FeDynamics, UndampedAverageAccelerationConservesEnergy) {
 // One 55 m span with slack droppers and a pantograph pushing hard: droppers near it go slack,
 // and a slack dropper carries no force (compression stiffness 0), at every step.
 TEST(FeDynamics, SlackDropperCarriesNoCompression) {
-  CatenarySpec c;
-  c.method = "fe";
-  c.contact_wire = "contact";
-  c.spans.lengths = {55.0};
-  WireSpec m{"messenger", 16000.0, 1.08, 131.7};
-  m.height = 1.2;
-  c.wires = {m, {"contact", 22000.0, 1.35, 195.0}};
-  DropperSpec dr;
-  dr.upper_wire = "messenger";
-  dr.lower_wire = "contact";
-  dr.axial_stiffness = 200e3;
-  dr.slack = true;
-  dr.linear_density = 0.117;
-  dr.placement.span_offsets = {4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5};
-  c.droppers = {dr};
-  c.fe.element_length = 0.5;
-  c.fe.rayleigh_mass = 0.0125;
-  c.fe.rayleigh_stiffness = 1e-4;
+  const CatenarySpec c = test::slack_dropper_span();
   const FeModel model = build_fe_model(c);
   const FeStatics st = solve_fe_statics(model);
   ASSERT_EQ(st.num_slack, 0);

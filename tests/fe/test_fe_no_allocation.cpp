@@ -11,33 +11,9 @@
 namespace pantosim {
 namespace {
 
-// One 55 m span, slack droppers, two pantographs pushing hard enough to slacken droppers.
-CatenarySpec slack_span(const char* mass_matrix) {
-  CatenarySpec c;
-  c.method = "fe";
-  c.contact_wire = "contact";
-  c.spans.lengths = {55.0};
-  WireSpec m{"messenger", 16000.0, 1.08, 131.7};
-  m.height = 1.2;
-  c.wires = {m, {"contact", 22000.0, 1.35, 195.0}};
-  DropperSpec dr;
-  dr.upper_wire = "messenger";
-  dr.lower_wire = "contact";
-  dr.axial_stiffness = 200e3;
-  dr.slack = true;
-  dr.linear_density = 0.117;
-  dr.placement.span_offsets = {4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5};
-  c.droppers = {dr};
-  c.fe.element_length = 0.5;
-  c.fe.rayleigh_mass = 0.0125;
-  c.fe.rayleigh_stiffness = 1e-4;
-  c.fe.mass_matrix = mass_matrix;
-  return c;
-}
-
 TEST(FeNoAllocation, SteppingWithSlackDroppersTwoPantographsAndSnapshotsAllocatesNothing) {
   for (const char* mass : {"lumped", "consistent"}) {
-    const FeModel model = build_fe_model(slack_span(mass));
+    const FeModel model = build_fe_model(test::slack_dropper_span(mass));
     const FeStatics st = solve_fe_statics(model);
     PantographSpec trailing = test::one_mass(8.0, 2000.0, 100.0, 5e4, 250.0);
     trailing.offset = 20.0;

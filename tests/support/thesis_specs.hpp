@@ -60,4 +60,29 @@ inline PantographSpec one_mass(double m, double k, double c, double contact, dou
   return p;
 }
 
+/// One 55 m FE span with the 2015 benchmark's wires and nine slack-capable droppers (0.5 m
+/// elements, light Rayleigh damping): a pantograph pushing hard slackens the droppers near it.
+inline CatenarySpec slack_dropper_span(const char* mass_matrix = "lumped") {
+  CatenarySpec c;
+  c.method = "fe";
+  c.contact_wire = "contact";
+  c.spans.lengths = {55.0};
+  WireSpec m{"messenger", 16000.0, 1.08, 131.7};
+  m.height = 1.2;
+  c.wires = {m, {"contact", 22000.0, 1.35, 195.0}};
+  DropperSpec dr;
+  dr.upper_wire = "messenger";
+  dr.lower_wire = "contact";
+  dr.axial_stiffness = 200e3;
+  dr.slack = true;
+  dr.linear_density = 0.117;
+  dr.placement.span_offsets = {4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5};
+  c.droppers = {dr};
+  c.fe.element_length = 0.5;
+  c.fe.rayleigh_mass = 0.0125;
+  c.fe.rayleigh_stiffness = 1e-4;
+  c.fe.mass_matrix = mass_matrix;
+  return c;
+}
+
 }  // namespace pantosim::test
