@@ -135,7 +135,7 @@ void update_solver(FeSimulationData& d) {
 void observe(const FeModel& model, const std::vector<MovingPantograph>& pantographs, FeSimulationData& d) {
   SimulationResult& r = d.result;
   const double t = d.time();
-  const double leading = d.start_position + d.speed * t;
+  const double leading = d.leading_position(t);
   if (d.step_index % d.output_stride == 0) {
     for (size_t p = 0; p < pantographs.size(); ++p) {
       PantographHistory& h = r.pantographs[p];
@@ -263,15 +263,8 @@ FeSimulationData prepare_fe_simulation(const FeModel& model, const FeStatics& st
   // scheme is implicit).
   const CatenaryModel& cat = model.catenary;
   const RunPlan plan = validate_run(cat, run, pantographs.size());
-  const double L = cat.length;
   FeSimulationData d;
-  d.length = L;
-  d.speed = run.speed;
-  d.start_position = run.start_position;
-  d.time_step = run.time_step;
-  d.num_steps = plan.num_steps;
-  d.output_stride = plan.output_stride;
-  d.snapshot_steps = plan.snapshot_steps;
+  static_cast<RunClock&>(d) = make_run_clock(run, plan);
   const double t_end = plan.end_time;
   const int num_points = static_cast<int>(plan.snapshot_positions.size());
 
@@ -545,7 +538,7 @@ void fe_step(const FeModel& model, const std::vector<MovingPantograph>& pantogra
     }
   }
   // Contact points at the end of the step.
-  const double leading = d.start_position + d.speed * t1;
+  const double leading = d.leading_position(t1);
   for (int p = 0; p < P; ++p) {
     locate_contact(model, d, d.up, leading - d.offsets(p),
                    d.reference_height[static_cast<size_t>(p)], d.next_contact[static_cast<size_t>(p)]);

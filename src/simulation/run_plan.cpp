@@ -119,4 +119,16 @@ RunPlan validate_run(const CatenaryModel& model, const RunConfig& run, std::size
   return plan;
 }
 
+RunClock make_run_clock(const RunConfig& run, const RunPlan& plan) {
+  RunClock c;
+  c.length = plan.length;
+  c.speed = run.speed;
+  c.start_position = run.start_position;
+  c.time_step = run.time_step;
+  c.num_steps = plan.num_steps;
+  c.output_stride = plan.output_stride;
+  c.snapshot_steps = plan.snapshot_steps;
+  return c;
+}
+
 }  // namespace pantosim

@@ -39,7 +39,7 @@ void evaluate(const std::vector<MovingPantograph>& pantographs, SimulationData& 
   const int N = d.num_modes;
   const auto z = y.head(N);
   const auto zdot = y.segment(N, N);
-  const double leading = d.start_position + d.speed * t;
+  const double leading = d.leading_position(t);
   for (size_t p = 0; p < pantographs.size(); ++p) {
     const double x = leading - d.offsets(static_cast<Eigen::Index>(p));
     auto load = d.load.col(static_cast<Eigen::Index>(p));
@@ -76,7 +76,7 @@ void observe(const std::vector<MovingPantograph>& pantographs, SimulationData& d
   const double t = d.time();
   evaluate(pantographs, d, t, d.state, d.k1);
   SimulationResult& r = d.result;
-  const double leading = d.start_position + d.speed * t;
+  const double leading = d.leading_position(t);
   if (d.step_index % d.output_stride == 0) {
     for (size_t p = 0; p < pantographs.size(); ++p) {
       PantographHistory& h = r.pantographs[p];
@@ -192,13 +192,7 @@ SimulationData prepare_simulation(const CatenaryModel& model, const ModalBasis& 
   });
   const double L = model.length;
   SimulationData d;
-  d.length = L;
-  d.speed = run.speed;
-  d.start_position = run.start_position;
-  d.time_step = run.time_step;
-  d.num_steps = plan.num_steps;
-  d.output_stride = plan.output_stride;
-  d.snapshot_steps = plan.snapshot_steps;
+  static_cast<RunClock&>(d) = make_run_clock(run, plan);
   const double t_end = plan.end_time;
   const int num_points = static_cast<int>(plan.snapshot_positions.size());
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "pantosim/catenary/fe_statics.hpp"
+#include "pantosim/simulation/run_plan.hpp"
 #include "pantosim/simulation/simulate.hpp"
 
 namespace pantosim {
@@ -49,14 +50,8 @@ struct FeContactPoint {
 /// marked "stored") hold the DOFs in the solver's order, not the model's: DOF i is at
 /// storage[i] (the partitioned solver's interleaved blocks, BandedPartitionedLdlt; a few padding
 /// entries stay zero). natural() and set_natural() convert.
-struct FeSimulationData {
-  // Constants of the run.
-  double length = 0.0;                ///< m
-  double speed = 0.0;                 ///< m/s
-  double start_position = 0.0;        ///< m
-  double time_step = 0.0;             ///< s
-  long num_steps = 0;                 ///< steps of the run
-  long output_stride = 1;             ///< steps between history samples
+struct FeSimulationData : RunClock {
+  // Constants of the run (the schedule: RunClock).
   double alpha = 0.0;                 ///< HHT alpha (0 = average acceleration)
   double beta = 0.25;                 ///< Newmark beta = (1 - alpha)^2 / 4
   double gamma = 0.5;                 ///< Newmark gamma = 1/2 - alpha
@@ -93,11 +88,8 @@ struct FeSimulationData {
   std::vector<std::vector<int>> snapshot_element;  ///< [wire][point], -1 = off the wire
   std::vector<std::vector<std::array<double, 4>>> snapshot_shape;  ///< [wire][point]
   std::vector<int> support_dof;       ///< stored index of the contact-wire w DOF at each interior boundary, -1 = none
-  std::vector<long> snapshot_steps;   ///< step of each snapshot, ascending
-  long next_snapshot = 0;             ///< snapshots recorded
 
-  // Time-varying numbers.
-  long step_index = 0;                ///< steps taken
+  // Time-varying numbers (and RunClock's step counters).
   Eigen::VectorXd u, v, a;            ///< stored; m, m/s, m/s^2: deviations from statics
   Eigen::VectorXd internal;           ///< stored; N, C v + f_int(u) at the current time (HHT)
   // K0 up and K0 vp at the next step's predictors, kept by the Newmark recursion itself (K0 a1
@@ -126,14 +118,12 @@ struct FeSimulationData {
   FeRunStatistics statistics;         ///< counters
   SimulationResult result;            ///< filled as the run goes
 
-  double time() const { return static_cast<double>(step_index) * time_step; }
   /// Index of model DOF `dof` in the stored vectors (-1 for -1).
   int stored(int dof) const { return dof < 0 ? -1 : storage[static_cast<size_t>(dof)]; }
   /// A stored vector in model DOF order.
   Eigen::VectorXd natural(const Eigen::VectorXd& x) const;
   /// Set a stored vector from values in model DOF order.
   void set_natural(Eigen::VectorXd& x, const Eigen::VectorXd& values) const;
-  bool done() const { return step_index >= num_steps; }
 };
 
 /// Check `run` (throws InputError naming the "run.*" key), size every buffer, factorise, and

@@ -26,6 +26,28 @@ struct RunPlan {
   std::vector<double> snapshot_positions;  ///< m, where snapshots sample every wire
 };
 
+/// The schedule that both integrators advance (modal SimulationData and FeSimulationData
+/// extend it): the run's constants, from RunConfig and its RunPlan, and the step counters.
+struct RunClock {
+  double length = 0.0;                ///< m, L
+  double speed = 0.0;                 ///< m/s
+  double start_position = 0.0;        ///< m, leading position at t = 0
+  double time_step = 0.0;             ///< s
+  long num_steps = 0;                 ///< steps of the whole run
+  long output_stride = 1;             ///< steps between history samples
+  std::vector<long> snapshot_steps;   ///< step index of each requested snapshot, ascending
+  long step_index = 0;                ///< steps taken
+  long next_snapshot = 0;             ///< snapshots recorded so far (index into snapshot_steps)
+
+  double time() const { return static_cast<double>(step_index) * time_step; }
+  bool done() const { return step_index >= num_steps; }
+  /// m, the leading pantograph's position at time t.
+  double leading_position(double t) const { return start_position + speed * t; }
+};
+
+/// The clock of a checked run, at step 0.
+RunClock make_run_clock(const RunConfig& run, const RunPlan& plan);
+
 /// Called with the run's time step after the generic step checks, before the output checks;
 /// throws InputError ("run.time_step_s") if the integrator cannot take that step.
 using TimeStepCheck = std::function<void(double time_step)>;

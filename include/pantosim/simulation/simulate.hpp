@@ -13,6 +13,7 @@
 #include "pantosim/pantograph/pantograph.hpp"
 #include "pantosim/simulation/history.hpp"
 #include "pantosim/simulation/run_config.hpp"
+#include "pantosim/simulation/run_plan.hpp"
 
 namespace pantosim {
 
@@ -42,14 +43,8 @@ using ProgressCallback = std::function<void(double fraction)>;
 /// The mutable work space of one run (MuJoCo's mjData): state, stage buffers, the result
 /// being recorded. Made by prepare_simulation(), advanced by step(); nothing in it is resized
 /// after preparation, so stepping does not allocate.
-struct SimulationData {
-  // Constants of the run, in SI.
-  double length = 0.0;                ///< m, L
-  double speed = 0.0;                 ///< m/s
-  double start_position = 0.0;        ///< m, leading position at t = 0
-  double time_step = 0.0;             ///< s
-  long num_steps = 0;                 ///< steps of the whole run
-  long output_stride = 1;             ///< steps between history samples
+struct SimulationData : RunClock {
+  // Constants of the run, in SI (the schedule: RunClock).
   int num_modes = 0;                  ///< N
   int sine_terms = 0;                 ///< M
   Eigen::MatrixXd contact_coefficients;  ///< N x M, row i = contact-wire sine amplitudes of mode i
@@ -59,12 +54,10 @@ struct SimulationData {
   Eigen::VectorXd two_zeta_omega;       ///< 1/s, N, 2 zeta_i omega_i
   Eigen::VectorXd offsets;            ///< m, per pantograph
   std::vector<int> state_offset;      ///< start of each pantograph's state in `state`
-  std::vector<long> snapshot_steps;   ///< step index of each requested snapshot, ascending
   Eigen::MatrixXd snapshot_sines;     ///< points x M, sines at the snapshot points
   Eigen::MatrixXd support_shapes;     ///< supports x N, contact-wire mode shapes at the supports
 
-  // Time-varying numbers.
-  long step_index = 0;                ///< steps taken
+  // Time-varying numbers (and RunClock's step counters).
   Eigen::VectorXd state;              ///< [z (N), dz/dt (N), pantograph states...]
   Eigen::VectorXd k1, k2, k3, k4, stage;  ///< RK4 stage buffers; k1 = f(t, state) between steps
   Eigen::VectorXd sines;              ///< M, sine terms at one position
@@ -72,11 +65,7 @@ struct SimulationData {
   Eigen::VectorXd contact_force;      ///< N per pantograph, at the last evaluation
   Eigen::VectorXd wire_height;        ///< m per pantograph, at the last evaluation
   Eigen::VectorXd snapshot_work;      ///< M, modal sum per wire for a snapshot
-  long next_snapshot = 0;             ///< snapshots recorded so far (index into snapshot_steps)
   SimulationResult result;            ///< filled as the run goes
-
-  double time() const { return static_cast<double>(step_index) * time_step; }
-  bool done() const { return step_index >= num_steps; }
 };
 
 /// Check `run` against the model (throws InputError naming the "run.*" key: speed, positions,
