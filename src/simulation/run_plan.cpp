@@ -53,13 +53,19 @@ RunPlan validate_run(const CatenaryModel& model, const RunConfig& run, std::size
   if (!(run.output_interval >= 0.0 && std::isfinite(run.output_interval))) {
     fail("run.output_interval_s", format_value(run.output_interval), "must be >= 0 (0 = every step)");
   }
-  plan.num_steps = static_cast<long>(std::ceil(duration / run.time_step - 1e-9));
-  if (plan.num_steps > 500'000'000L) {
+  // The step count is checked as a double: a tiny step can give more steps than a long holds.
+  const double steps = std::ceil(duration / run.time_step - 1e-9);
+  if (!(steps <= 500'000'000.0)) {
     fail("run.time_step_s", format_value(run.time_step),
-         fmt::format("gives {} steps; at most 5e8 steps per run", plan.num_steps));
+         fmt::format("gives {:.3g} steps; at most 5e8 steps per run", steps));
   }
+  plan.num_steps = static_cast<long>(steps);
   if (run.output_interval > 0.0) {
     const double ratio = run.output_interval / run.time_step;
+    if (!(ratio <= 1e15)) {
+      fail("run.output_interval_s", format_value(run.output_interval),
+           fmt::format("must be at most 1e15 steps of time_step_s ({} s)", format_value(run.time_step)));
+    }
     plan.output_stride = std::max(1L, std::lround(ratio));
     if (std::abs(ratio - static_cast<double>(plan.output_stride)) > 1e-6 * ratio) {
       fail("run.output_interval_s", format_value(run.output_interval),
