@@ -89,6 +89,52 @@ void BM_ThesisRun(benchmark::State& state) {
 }
 BENCHMARK(BM_ThesisRun)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same run with the modal discretisation at the library's defaults instead of the thesis's
+// 20 terms and 20 modes: M chosen from the line until the kept frequencies converge, every
+// physical mode below 20 Hz (catenary.modal.sine_terms = 0, num_modes = 0). The modes are made
+// once, untimed (BM_ThesisDefaultModes times them).
+pantosim::Case with_default_modes(pantosim::Case c) {
+  const pantosim::ModalSpec defaults;
+  c.catenary.modal.sine_terms = defaults.sine_terms;
+  c.catenary.modal.num_modes = defaults.num_modes;
+  c.catenary.modal.cutoff_frequency = defaults.cutoff_frequency;
+  c.catenary.modal.unconverged_on_purpose = false;
+  return c;
+}
+
+void BM_ThesisRunDefaultModes(benchmark::State& state) {
+  Prepared p;
+  p.c = with_default_modes(pantosim::read_case(kThesisCase));
+  p.line = pantosim::build_line(p.c.catenary);
+  long num_steps = 0;
+  for (auto _ : state) {
+    pantosim::SimulationResult r = pantosim::simulate(p.line, p.c.pantographs, p.c.run);
+    benchmark::DoNotOptimize(r.pantographs.data());
+    num_steps = r.num_steps;
+  }
+  const pantosim::ModalBasis& modes = p.line.modal()->modes;
+  state.counters["sine_terms"] = modes.sine_terms;
+  state.counters["modes"] = modes.num_modes();
+  state.counters["estimated_error_pct"] = 100.0 * modes.estimated_error;
+  state.counters["steps"] = static_cast<double>(num_steps);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(travel_time(p), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ThesisRunDefaultModes)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The line of that run: catenary model and converged modes (the doubling and its estimate).
+void BM_ThesisDefaultModes(benchmark::State& state) {
+  const pantosim::Case c = with_default_modes(pantosim::read_case(kThesisCase));
+  int sine_terms = 0;
+  for (auto _ : state) {
+    const pantosim::CatenaryLine line = pantosim::build_line(c.catenary);
+    sine_terms = line.modal()->modes.sine_terms;
+    benchmark::DoNotOptimize(sine_terms);
+  }
+  state.counters["sine_terms"] = sine_terms;
+}
+BENCHMARK(BM_ThesisDefaultModes)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // 4. Memory against output: the thesis run with its time step and history interval set by the
 // arguments (dt_us, out_us, in microseconds). Snapshots stay as the case asks (every 0.1 s).
 // History bytes should follow (travel / out) and not (travel / dt).

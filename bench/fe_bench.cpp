@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "pantosim/case/case.hpp"
@@ -17,9 +18,18 @@
 namespace pantosim {
 namespace {
 
+// The case of BM_FeStep, BM_FeBandSolve and BM_FeBenchmark2015Run: the standards case, or the
+// file the environment variable PANTOSIM_BENCH_FE_CASE names (bench/README.md, "Before and
+// after": the physics an older version's benchmarks ran).
+std::filesystem::path fe_case_file() {
+  const char* chosen = std::getenv("PANTOSIM_BENCH_FE_CASE");
+  if (chosen != nullptr && *chosen != '\0') return chosen;
+  return std::filesystem::path(PANTOSIM_SOURCE_DIR) / "cases" / "standards" /
+         "benchmark-2015-320.toml";
+}
+
 Case benchmark_case(int spans) {
-  const std::filesystem::path file = std::filesystem::path(PANTOSIM_SOURCE_DIR) / "cases" /
-                                     "standards" / "benchmark-2015-320.toml";
+  const std::filesystem::path file = fe_case_file();
   const double length = 55.0 * spans;
   return read_case(file, {{"catenary.spans.count", std::to_string(spans)},
                           {"run.end_m", fmt::format("{}", length)},

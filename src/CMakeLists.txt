@@ -11,6 +11,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/simd/kernels_avx512.cpp
     PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
 endif()
+# Eigen's heap blocks on 64-byte (cache-line) boundaries, so that the SIMD kernels' vector loads
+# of the FE state never straddle two lines. Public: every translation unit that allocates or
+# frees an Eigen object with the library must agree on it (Eigen keeps fixed-size objects'
+# alignment, EIGEN_MAX_STATIC_ALIGN_BYTES, as it chooses).
+target_compile_definitions(pantosim PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 add_library(pantosim::pantosim ALIAS pantosim)
 target_include_directories(pantosim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

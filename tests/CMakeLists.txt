@@ -15,8 +15,11 @@ gtest_discover_tests(pantosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The FE tests and the standards regression again with the baseline SIMD kernels, so that every
 # kernel variant the build machine runs is checked (the default run uses the widest).
 add_test(NAME fe_tests_baseline_kernels
-         COMMAND pantosim_tests --gtest_filter=Fe*:StandardsRegression.*)
+         COMMAND pantosim_tests --gtest_filter=Fe*:StandardsRegression.*:ModalDynamics.*)
 set_tests_properties(fe_tests_baseline_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=baseline TIMEOUT 900)
+# The modal kernel with AVX2 too where the default is AVX-512 (a no-op repeat elsewhere).
+add_test(NAME modal_tests_avx2_kernels COMMAND pantosim_tests --gtest_filter=ModalDynamics.*)
+set_tests_properties(modal_tests_avx2_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=avx2)
 
 # Command-line tests: run the built pantosim binary end to end.
 if(PANTOSIM_BUILD_APPS)

@@ -161,17 +161,17 @@ def _folder_kind(d: Path) -> str:
 
 
 def _labels(folders: Sequence[Path]) -> list[str]:
-    """Each folder's legend label: its path as given (made unique with the absolute path)."""
-    labels = [os.fspath(d).rstrip("/") or "/" for d in folders]
-    if len(set(labels)) != len(labels):
-        labels = [os.fspath(d.resolve()) for d in folders]
-    for i, label in enumerate(labels):
-        if labels.count(label) > 1:
-            labels[i] = f"{label} ({i + 1})"
-    return labels
-
-
-# ---- runs ---------------------------------------------------------------------------------------
+    """Each folder's legend label: the shortest tail of its path that tells it from the others
+    (its name, with as many parent folders as needed; numbered if even the paths agree)."""
+    parts = [Path(os.path.abspath(d)).parts[1:] for d in folders]  # without the root
+    depth = 1
+    while True:
+        labels = ["/".join(p[-depth:]) or "/" for p in parts]
+        if len(set(labels)) == len(labels) or depth >= max(len(p) for p in parts):
+            break
+        depth += 1
+    repeated = {label for label in labels if labels.count(label) > 1}
+    return [f"{label} ({i + 1})" if label in repeated else label for i, label in enumerate(labels)]
 
 
 def _run_data(d: Path, label: str, budget: int) -> dict[str, Any]:

@@ -122,8 +122,17 @@ def test_several_folders_go_into_one_page(quick_results_dir: Path, sweep_dir: Pa
     page = pantosim.view([quick_results_dir, sweep_dir])
     assert page == Path("view.html") and page.is_file()
     data = embedded(page)
-    assert [r["label"] for r in data["runs"]] == [str(quick_results_dir)]
-    assert [s["label"] for s in data["sweeps"]] == [str(sweep_dir)]
+    # Each folder is named by the shortest tail of its path that tells it from the others.
+    assert [r["label"] for r in data["runs"]] == [quick_results_dir.name]
+    assert [s["label"] for s in data["sweeps"]] == [sweep_dir.name]
+
+
+def test_folder_labels_are_the_shortest_distinct_path_tails() -> None:
+    from pantosim.viewer import _labels
+
+    assert _labels([Path("/a/x/run"), Path("/a/y/run")]) == ["x/run", "y/run"]
+    assert _labels([Path("/a/run-150"), Path("b/run-200")]) == ["run-150", "run-200"]
+    assert _labels([Path("/a/run"), Path("/a/run")]) == ["a/run (1)", "a/run (2)"]
 
 
 @pytest.mark.parametrize(

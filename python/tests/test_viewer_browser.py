@@ -209,7 +209,7 @@ def test_two_folders_overlay_with_a_legend(driver, folders, shots) -> None:
         assert [c["filtered"] for c in mine] == [rows[c["pantograph"]] for c in mine]
     legend = driver.find_element(By.ID, "force-chart").text
     for folder in (folders["run"], folders["slow"]):
-        assert str(folder) in legend
+        assert f"{folder.name}: " in legend  # each folder by its name
     wires = driver.execute_script("return window.pantosimView.wireCharts()")
     assert all(w["series"] == 2 for w in wires)
     driver.execute_script("window.pantosimView.setFrame(Math.floor(window.pantosimView.frameCount * 0.6))")

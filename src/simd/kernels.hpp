@@ -49,8 +49,17 @@ struct Kernels {
   /// finite if and only if every new u and v is.
   double (*correct)(const StepPass& p);
   /// correct, then at once predict for the next step on the new state (lumped mass only); the
-  /// caller adds the sparse changes of r made after the corrector to base (times alpha).
+  /// caller adds the sparse changes of r made after the corrector to base (times alpha). u and
+  /// v are not written (two streams fewer): they follow from the new predictors and a
+  /// (FeDynamics::displacement()).
   double (*correct_predict)(const StepPass& p);
+  /// The modal method's contact-point query: out[i] = sum_{n=1..terms} a[i + (n-1) rows]
+  /// sin(n theta) for i < rows (`a` column-major, rows x terms), from s1 = sin(theta) and
+  /// c1 = cos(theta). The sines go through `sines` (at least terms rounded up to 4 entries),
+  /// made by four interleaved recurrences sin((n+4) t) = 2 cos(4t) sin(n t) - sin((n-4) t)
+  /// (one vector chain instead of one scalar chain of `terms` dependent steps).
+  void (*mode_shapes)(int rows, int terms, const double* a, double s1, double c1, double* sines,
+                      double* out);
 };
 
 /// The variant for this processor: the widest one it supports, unless the environment

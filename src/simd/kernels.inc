@@ -214,8 +214,8 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0,
 // corrector to base.
 double correct_predict_loop(int n, const StepPass& c, const double* __restrict a0,
                             double* __restrict up, double* __restrict vp, double* __restrict base,
-                            const double* __restrict m, double* __restrict u, double* __restrict v,
-                            double* __restrict ku, double* __restrict kv, double* __restrict r) {
+                            const double* __restrict m, double* __restrict ku,
+                            double* __restrict kv, double* __restrict r) {
   constexpr int P = kLanes;
   double finite[P];
   for (int j = 0; j < P; ++j) finite[j] = 0.0;
@@ -230,8 +230,6 @@ double correct_predict_loop(int n, const StepPass& c, const double* __restrict a
       const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
       const double uk = up[k] + c.bu * a1;
       const double vk = vp[k] + c.gv * a1;
-      u[k] = uk;
-      v[k] = vk;
       const double kvk = kv[k];
       const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
       const double kvn = kvk + c.c_vp * ka;
@@ -256,8 +254,6 @@ double correct_predict_loop(int n, const StepPass& c, const double* __restrict a
       const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
       const double uk = up[k] + c.bu * a1;
       const double vk = vp[k] + c.gv * a1;
-      u[k] = uk;
-      v[k] = vk;
       const double kvk = kv[k];
       const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
       const double kvn = kvk + c.c_vp * ka;
@@ -280,7 +276,7 @@ double correct_predict_loop(int n, const StepPass& c, const double* __restrict a
 }
 
 double correct_predict(const StepPass& p) {
-  return correct_predict_loop(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.ku, p.kv, p.r);
+  return correct_predict_loop(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.ku, p.kv, p.r);
 }
 
 void predict(const StepPass& p) {
@@ -298,11 +294,83 @@ double correct(const StepPass& p) {
                                         p.kv, p.r);
 }
 
+// Rows [i0, i0 + V kWidth) of the mode shapes: each row's sum over the terms in order, kept in
+// V vector registers (GCC/Clang vector extension; the loop vectoriser would vectorise the loop
+// over the terms instead, with gathers). Two doubles wide with SSE2, four with AVX2/AVX-512.
+constexpr int kWidth = kLanes >= 8 ? 4 : 2;
+using Vec = double __attribute__((vector_size(kWidth * sizeof(double))));
+using UnalignedVec = double __attribute__((vector_size(kWidth * sizeof(double)), aligned(8)));
+
+// The odd and the even terms are summed apart (two dependency chains per register, half as
+// long), then added.
+template <int V>
+void shape_rows(int rows, int terms, int i0, const double* __restrict a,
+                const double* __restrict sines, double* __restrict out) {
+  Vec odd[V];
+  Vec even[V];
+  for (int k = 0; k < V; ++k) odd[k] = even[k] = Vec{};
+  const auto column = [&](int n) {
+    return reinterpret_cast<const UnalignedVec*>(a + static_cast<long>(n) * rows + i0);
+  };
+  int n = 0;
+  for (; n + 2 <= terms; n += 2) {
+    const auto* first = column(n);
+    const auto* second = column(n + 1);
+    const double s1 = sines[n];
+    const double s2 = sines[n + 1];
+    for (int k = 0; k < V; ++k) {
+      odd[k] += first[k] * s1;
+      even[k] += second[k] * s2;
+    }
+  }
+  if (n < terms) {
+    const auto* last = column(n);
+    for (int k = 0; k < V; ++k) odd[k] += last[k] * sines[n];
+  }
+  auto* o = reinterpret_cast<UnalignedVec*>(out + i0);
+  for (int k = 0; k < V; ++k) o[k] = odd[k] + even[k];
+}
+
+// One row, for the last rows % kWidth.
+void shape_row(int rows, int terms, int i, const double* __restrict a,
+               const double* __restrict sines, double* __restrict out) {
+  double c = 0.0;
+  for (int n = 0; n < terms; ++n) c += a[static_cast<long>(n) * rows + i] * sines[n];
+  out[i] = c;
+}
+
+void mode_shapes(int rows, int terms, const double* a, double s1, double c1, double* sines,
+                 double* out) {
+  if (terms <= 0) {
+    for (int i = 0; i < rows; ++i) out[i] = 0.0;
+    return;
+  }
+  // sin(t) .. sin(4t) by the one-step recurrence, then four chains four terms apart.
+  const double s2 = 2.0 * c1 * s1;
+  const double s3 = 2.0 * c1 * s2 - s1;
+  const double s4 = 2.0 * c1 * s3 - s2;
+  const double two_c4 = 2.0 * (1.0 - 2.0 * s2 * s2);  // 2 cos(4t) = 2 (1 - 2 sin^2(2t))
+  double now[4] = {s1, s2, s3, s4};
+  double before[4] = {-s3, -s2, -s1, 0.0};  // sin(-3t) .. sin(0)
+  for (int n = 0; n < terms; n += 4) {
+    for (int k = 0; k < 4; ++k) {
+      sines[n + k] = now[k];
+      const double next = two_c4 * now[k] - before[k];
+      before[k] = now[k];
+      now[k] = next;
+    }
+  }
+  int i = 0;
+  for (; i + 4 * kWidth <= rows; i += 4 * kWidth) shape_rows<4>(rows, terms, i, a, sines, out);
+  for (; i + kWidth <= rows; i += kWidth) shape_rows<1>(rows, terms, i, a, sines, out);
+  for (; i < rows; ++i) shape_row(rows, terms, i, a, sines, out);
+}
+
 }  // namespace
 
 const Kernels& kernels() {
-  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,   &lane_solve,     &spike_correct,
-                         &predict,           &correct, &correct_predict};
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,   &lane_solve,      &spike_correct,
+                         &predict,           &correct, &correct_predict, &mode_shapes};
   return k;
 }
 

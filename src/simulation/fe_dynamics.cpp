@@ -360,6 +360,7 @@ void FeDynamics::predict(FeData& d, long step, std::span<const double> forces) c
   const double dt = time_step;
   simd::StepPass sc = step_pass(*this, d);
   if (!d.predicted) {
+    sync_state(d);
     double* u = d.u.data();
     double* v = d.v.data();
     double* a = d.a.data();
@@ -560,6 +561,7 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
   const bool fuse = lumped && (step + 1) % kStiffnessResync != 0;
   const double finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
   d.predicted = fuse;
+  d.state_stored = !fuse;
   if (fuse) add_damper_predictor(*this, d);
   double* r = d.internal.data();
   // HHT: the contact loads in r; a fused predictor saw r without them, so base gets alpha
@@ -617,12 +619,41 @@ void FeDynamics::start(FeData& d, std::span<const double> forces) const {
   set_natural(d.internal, internal);
 }
 
+double FeDynamics::velocity(const FeData& d, int i) const {
+  if (d.state_stored) return d.v(i);
+  return d.vp(i) - (1.0 - gamma) * time_step * d.a(i);
+}
+
+double FeDynamics::displacement(const FeData& d, int i) const {
+  if (d.state_stored) return d.u(i);
+  const double dt = time_step;
+  return d.up(i) - dt * velocity(d, i) - (0.5 - beta) * dt * dt * d.a(i);
+}
+
+void FeDynamics::sync_state(FeData& d) const {
+  if (d.state_stored) return;
+  for (Eigen::Index i = 0; i < d.u.size(); ++i) {
+    const int k = static_cast<int>(i);
+    const double v = velocity(d, k);
+    d.u(i) = displacement(d, k);
+    d.v(i) = v;
+  }
+  d.state_stored = true;
+}
+
 double FeDynamics::contact_displacement(const FeData& d, int point) const {
-  return contact_value(d.contact[static_cast<size_t>(point)], d.u);
+  const FeContactPoint& c = d.contact[static_cast<size_t>(point)];
+  double s = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    const int i = c.stored[static_cast<size_t>(j)];
+    if (i >= 0) s += c.shape[static_cast<size_t>(j)] * displacement(d, i);
+  }
+  return s;
 }
 
 double FeDynamics::support_uplift(const FeData& d, int support) const {
-  return at(d.u, support_dof[static_cast<size_t>(support)]);
+  const int i = support_dof[static_cast<size_t>(support)];
+  return i < 0 ? 0.0 : displacement(d, i);
 }
 
 void FeDynamics::wire_shape(const FeData& d, int wire, std::span<double> out) const {
@@ -634,8 +665,10 @@ void FeDynamics::wire_shape(const FeData& d, int wire, std::span<double> out) co
     double y = 0.0;
     if (e >= 0) {
       const FeElement& el = model.elements[static_cast<size_t>(e)];
-      for (int j = 0; j < 4; ++j)
-        y += shapes[k][static_cast<size_t>(j)] * at(d.u, stored(el.dofs[static_cast<size_t>(j)]));
+      for (int j = 0; j < 4; ++j) {
+        const int i = stored(el.dofs[static_cast<size_t>(j)]);
+        if (i >= 0) y += shapes[k][static_cast<size_t>(j)] * displacement(d, i);
+      }
     }
     out[k] = y;
   }

@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
+#include "../simd/kernels.hpp"
 #include "pantosim/simulation/simulation.hpp"
 
 namespace pantosim {
@@ -79,10 +82,26 @@ ModalDynamics make_modal_dynamics(const ModalLine& line,
 
 ModalScratch ModalDynamics::make_scratch(int num_points) const {
   ModalScratch s;
-  s.sines = Eigen::VectorXd::Zero(sine_terms);
+  s.sines = Eigen::VectorXd::Zero((sine_terms + 3) / 4 * 4);
   s.load = Eigen::MatrixXd::Zero(num_modes, num_points);
+  s.located_at = Eigen::VectorXd::Constant(num_points, std::numeric_limits<double>::quiet_NaN());
   s.snapshot_work = Eigen::VectorXd::Zero(sine_terms);
   return s;
+}
+
+void ModalDynamics::locate(double x, int point, ModalScratch& s) const {
+  double& located = s.located_at(point);
+  if (x == located) return;
+  located = x;
+  double* load = s.load.col(point).data();
+  if (x < 0.0 || x > length) {  // off the modelled line: the pinned ends hold the wire at zero
+    for (int i = 0; i < num_modes; ++i) load[i] = 0.0;
+    return;
+  }
+  // Mode shapes at the contact point: phi_i(x) = sum_m B_im sin(m pi x / L) (B.5).
+  const double theta = std::numbers::pi * x / length;
+  simd::simd_kernels().mode_shapes(num_modes, sine_terms, contact_coefficients.data(),
+                                   std::sin(theta), std::cos(theta), s.sines.data(), load);
 }
 
 void ModalDynamics::wire_shape(const Eigen::VectorXd& y, int wire, ModalScratch& s,

@@ -369,7 +369,9 @@ void step_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) {
   s.stage = d.state + (0.5 * h) * s.k2;
   evaluate(m, line, ls, d, t + 0.5 * h, s.stage, s.k3);
   s.stage = d.state + h * s.k3;
-  evaluate(m, line, ls, d, t + h, s.stage, s.k4);
+  // The last stage at the next step's time as run_time() gives it (not t + h, which may differ
+  // in the last bit): the contact points located there serve the next step's first stage too.
+  evaluate(m, line, ls, d, m.schedule.time(d.step_index + 1), s.stage, s.k4);
   d.state += (h / 6.0) * (s.k1 + 2.0 * s.k2 + 2.0 * s.k3 + s.k4);
   ++d.step_index;
   ++d.statistics.steps;

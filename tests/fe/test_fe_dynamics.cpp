@@ -12,26 +12,23 @@
 
 #include "pantosim/catenary/fe_modes.hpp"
 #include "pantosim/simulation/simulation.hpp"
+#include "support/fe_runs.hpp"
 #include "support/thesis_specs.hpp"
 
 namespace pantosim {
 namespace {
 
-CatenarySpec one_wire(double length, double tension, double density, double bending, double h) {
-  CatenarySpec c;
-  c.method = "fe";
-  c.spans.lengths = {length};
-  c.wires = {{"wire", tension, density, bending}};
-  c.fe.element_length = h;
-  c.fe.gravity = 0.0;
-  return c;
-}
+using test::fe_of;
+using test::fe_wire;
+using test::free_run;
+using test::set_pulse;
+using test::wire_energy;
 
 // Pinned-pinned beam under tension: omega_m^2 = (EI k^4 + T k^2) / rho, k = m pi / L.
 TEST(FeDynamics, TensionedBeamFrequencies) {
   const double L = 20.0, T = 2000.0, rho = 1.3, EI = 150.0;
   for (const char* mass : {"lumped", "consistent"}) {
-    CatenarySpec c = one_wire(L, T, rho, EI, 0.2);
+    CatenarySpec c = fe_wire(L, T, rho, EI, 0.2);
     c.fe.mass_matrix = mass;
     const FeModel model = build_fe_model(c);
     const FeModes modes = compute_fe_modes(model, solve_fe_statics(model), 10);
@@ -46,64 +43,9 @@ TEST(FeDynamics, TensionedBeamFrequencies) {
   }
 }
 
-/// A run on `line` with a pantograph that stays off the line (no contact load), so that the
-/// wire moves freely from an initial shape set by the test.
-RunModel free_run(const CatenaryLine& line, double dt, double end, const char* scheme = "newmark",
-                  double alpha = 0.0) {
-  PantographSpec p = test::one_mass(10.0, 1000.0, 10.0, 5e4, 50.0);
-  p.offset = 1e4;  // 10 km behind the leading position: never on the line
-  RunConfig run;
-  run.speed = 1.0;
-  run.start_position = 0.0;
-  run.end_position = end;
-  run.time_step = dt;
-  run.output_interval = 100 * dt;
-  run.integrator.scheme = scheme;
-  run.integrator.alpha = alpha;
-  return prepare_run(line, {p}, run);
-}
-
-const FeDynamics& fe_of(const RunModel& model) { return std::get<FeDynamics>(model.dynamics); }
-FeData& fe_of(RunData& data) { return std::get<FeData>(data.line); }
-
-// Gaussian pulse of amplitude A at x0 (w and its slope on the rotations), at rest; a = -M^-1 K u.
-// (The state vectors are in the solver's order: set through set_natural.)
-void set_pulse(const RunModel& run, RunData& data, double x0, double width, double amp) {
-  const FeModel& model = run.line->fe()->model;
-  const FeDynamics& fe = fe_of(run);
-  FeData& d = fe_of(data);
-  Eigen::VectorXd u(model.num_dofs);
-  for (int i = 0; i < model.num_dofs; ++i) {
-    const double x = model.dof_position[static_cast<size_t>(i)];
-    const double g = amp * std::exp(-std::pow((x - x0) / width, 2));
-    u(i) =
-        model.dof_is_rotation[static_cast<size_t>(i)] ? -2.0 * (x - x0) / (width * width) * g : g;
-  }
-  Eigen::VectorXd ku(model.num_dofs);
-  fe.stiffness.multiply(u.data(), ku.data());
-  Eigen::VectorXd a(model.num_dofs);
-  for (int i = 0; i < model.num_dofs; ++i) a(i) = -ku(i) / fe.mass.diagonal(i);
-  fe.set_natural(d.u, u);
-  fe.set_natural(d.a, a);
-  d.predicted = false;
-}
-
-/// Strain and kinetic energy of the wire, 1/2 u^T K0 u + 1/2 v^T M v.
-double wire_energy(const RunModel& run, RunData& data) {
-  const FeDynamics& fe = fe_of(run);
-  const FeData& d = fe_of(data);
-  const int n = run.line->fe()->model.num_dofs;
-  Eigen::VectorXd ku(n), mv(n);
-  const Eigen::VectorXd u = fe.natural(d.u);
-  const Eigen::VectorXd v = fe.natural(d.v);
-  fe.stiffness.multiply(u.data(), ku.data());
-  fe.mass.multiply(v.data(), mv.data());
-  return 0.5 * u.dot(ku) + 0.5 * v.dot(mv);
-}
-
 TEST(FeDynamics, PulseTravelsAtTheWaveSpeed) {
   const double T = 10000.0, rho = 1.0;  // c = 100 m/s
-  const CatenaryLine line = build_line(one_wire(300.0, T, rho, 0.0, 0.25));
+  const CatenaryLine line = build_line(fe_wire(300.0, T, rho, 0.0, 0.25));
   const FeModel& model = line.fe()->model;
   const RunModel run = free_run(line, 2.5e-4, 299.0);
   RunData d = make_run_data(run);
@@ -112,6 +54,7 @@ TEST(FeDynamics, PulseTravelsAtTheWaveSpeed) {
   for (long k = 0; k < steps; ++k) step(run, d);
   // The right-going half of the pulse: its peak.
   double best = 0.0, where = 0.0;
+  fe_of(run).sync_state(fe_of(d));
   const Eigen::VectorXd u = fe_of(run).natural(fe_of(d).u);
   for (int i = 0; i < model.num_dofs; ++i) {
     const double x = model.dof_position[static_cast<size_t>(i)];
@@ -169,9 +112,10 @@ TEST(FeDynamics, SlackDropperCarriesNoCompression) {
   while (!run_done(run, data)) {
     step(run, data);
     for (size_t k = 0; k < d.slack.size(); ++k) {
-      const double e = m.dropper_e0[k] +
-                       (m.dropper_upper[k] >= 0 ? d.u(m.stored(m.dropper_upper[k])) : 0.0) -
-                       (m.dropper_lower[k] >= 0 ? d.u(m.stored(m.dropper_lower[k])) : 0.0);
+      const double e =
+          m.dropper_e0[k] +
+          (m.dropper_upper[k] >= 0 ? m.displacement(d, m.stored(m.dropper_upper[k])) : 0.0) -
+          (m.dropper_lower[k] >= 0 ? m.displacement(d, m.stored(m.dropper_lower[k])) : 0.0);
       const double force = (d.slack[k] ? m.dropper_kc[k] : m.dropper_k[k]) * e;
       EXPECT_GE(force, -1e-6) << "dropper " << k << " at step " << data.step_index;
       if (d.slack[k]) {
@@ -244,9 +188,11 @@ TEST(FeDynamics, DampersDissipateExactlyTheirPowerUnderAverageAcceleration) {
     double imbalance = 0.0;
     double dissipated = 0.0;
     for (int k = 0; k < 1500; ++k) {  // 1.5 s: several passages of the pulse, 5 K0 resyncs
+      fe.sync_state(fe_of(data));
       const Eigen::VectorXd v0 = fe.natural(fe_of(data).v);
       const double e0 = wire_energy(run, data);
       step(run, data);
+      fe.sync_state(fe_of(data));
       const Eigen::VectorXd v1 = fe.natural(fe_of(data).v);
       double power = 0.0;
       for (const FeDamper& damper : model.dampers) {
@@ -289,8 +235,10 @@ TEST(FeDynamics, ZeroDamperChangesNothing) {
     }
     EXPECT_GT(a.statistics.solver_updates, 2) << mass;
     EXPECT_EQ(a.result.pantographs[0].contact_force, b.result.pantographs[0].contact_force) << mass;
-    const FeData& da = fe_of(a);
-    const FeData& db = fe_of(b);
+    FeData& da = fe_of(a);
+    FeData& db = fe_of(b);
+    fe_of(run_plain).sync_state(da);
+    fe_of(run_damped).sync_state(db);
     for (Eigen::Index i = 0; i < da.u.size(); ++i) {
       ASSERT_EQ(da.u(i), db.u(i)) << mass << " " << i;
       ASSERT_EQ(da.v(i), db.v(i)) << mass << " " << i;
@@ -301,7 +249,7 @@ TEST(FeDynamics, ZeroDamperChangesNothing) {
 
 /// Contact force of a one-mass pantograph on a trolley wire over two spans.
 std::vector<double> trolley_force(double h, double dt) {
-  CatenarySpec c = one_wire(80.0, 15000.0, 1.2, 100.0, h);
+  CatenarySpec c = fe_wire(80.0, 15000.0, 1.2, 100.0, h);
   c.spans.lengths = {40.0, 40.0};
   SupportSpec s;
   s.wire = "wire";

@@ -20,71 +20,22 @@
 #include "pantosim/simulation/simulation.hpp"
 #include "pantosim/study/run_case.hpp"
 #include "pantosim/study/statics.hpp"
+#include "support/fe_runs.hpp"
 #include "support/thesis_specs.hpp"
 
 namespace pantosim {
 namespace {
 
+using test::fe_of;
+using test::free_run;
+using test::set_pulse;
+using test::wire_energy;
+
 const std::string kCases = std::string(PANTOSIM_SOURCE_DIR) + "/cases";
 constexpr double kG = 9.81;
 
-const FeDynamics& fe_of(const RunModel& model) { return std::get<FeDynamics>(model.dynamics); }
-FeData& fe_of(RunData& data) { return std::get<FeData>(data.line); }
-
 CatenarySpec string_line(double length, double tension, double density) {
-  CatenarySpec c;
-  c.method = "fe";
-  c.spans.lengths = {length};
-  c.wires = {{"wire", tension, density, 0.0}};
-  c.fe.element_length = 0.25;
-  c.fe.gravity = 0.0;
-  return c;
-}
-
-/// A run whose pantograph stays 10 km behind the line: the wire moves freely.
-RunModel free_run(const CatenaryLine& line, double dt, double end) {
-  PantographSpec p = test::one_mass(10.0, 1000.0, 10.0, 5e4, 50.0);
-  p.offset = 1e4;
-  RunConfig run;
-  run.speed = 1.0;
-  run.end_position = end;
-  run.time_step = dt;
-  run.output_interval = 100 * dt;
-  run.integrator.scheme = "newmark";
-  return prepare_run(line, {p}, run);
-}
-
-/// A Gaussian pulse at rest at x0 (it splits into two halves running either way).
-void set_pulse(const RunModel& run, RunData& data, double x0, double width, double amp) {
-  const FeModel& model = run.line->fe()->model;
-  const FeDynamics& fe = fe_of(run);
-  FeData& d = fe_of(data);
-  Eigen::VectorXd u(model.num_dofs);
-  for (int i = 0; i < model.num_dofs; ++i) {
-    const double x = model.dof_position[static_cast<size_t>(i)];
-    const double g = amp * std::exp(-std::pow((x - x0) / width, 2));
-    u(i) =
-        model.dof_is_rotation[static_cast<size_t>(i)] ? -2.0 * (x - x0) / (width * width) * g : g;
-  }
-  Eigen::VectorXd ku(model.num_dofs);
-  fe.stiffness.multiply(u.data(), ku.data());
-  Eigen::VectorXd a(model.num_dofs);
-  for (int i = 0; i < model.num_dofs; ++i) a(i) = -ku(i) / fe.mass.diagonal(i);
-  fe.set_natural(d.u, u);
-  fe.set_natural(d.a, a);
-  d.predicted = false;
-}
-
-double wire_energy(const RunModel& run, RunData& data) {
-  const FeDynamics& fe = fe_of(run);
-  const FeData& d = fe_of(data);
-  const int n = run.line->fe()->model.num_dofs;
-  Eigen::VectorXd ku(n), mv(n);
-  const Eigen::VectorXd u = fe.natural(d.u);
-  const Eigen::VectorXd v = fe.natural(d.v);
-  fe.stiffness.multiply(u.data(), ku.data());
-  fe.mass.multiply(v.data(), mv.data());
-  return 0.5 * u.dot(ku) + 0.5 * v.dot(mv);
+  return test::fe_wire(length, tension, density, 0.0, 0.25);
 }
 
 // ---- absorbing ends ----------------------------------------------------------------------------

@@ -6,6 +6,7 @@
 /// band solver is several times faster per step than a general sparse one (docs/fe-model.md).
 
 #include <cstddef>
+#include <new>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,25 @@ namespace pantosim {
 std::string simd_variant();
 /// Every variant compiled in that this processor can run, narrowest first.
 std::vector<std::string> available_simd_variants();
+
+/// Allocator of cache-line-aligned (64-byte) blocks, for the arrays the SIMD kernels stream:
+/// a vector load then never straddles two cache lines.
+template <class T>
+struct CacheAlignedAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+  CacheAlignedAllocator() = default;
+  template <class U>
+  CacheAlignedAllocator(const CacheAlignedAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlignment); }
+  template <class U>
+  bool operator==(const CacheAlignedAllocator<U>&) const {
+    return true;
+  }
+};
+/// A vector of doubles on a cache-line boundary.
+using AlignedDoubles = std::vector<double, CacheAlignedAllocator<double>>;
 
 /// Symmetric n x n matrix with A(i, j) = 0 for |i - j| > b. The lower band is stored by rows:
 /// row i holds A(i, i-b) ... A(i, i-1) contiguously (entries left of column 0 are zero).
@@ -144,15 +164,15 @@ class BandedPartitionedLdlt {
   bool partitioned_ = false;       ///< false: `whole_` holds the factor
   bool ok_ = false;
   BandedLdlt whole_;
-  std::vector<int> start_;             ///< first row of each interior block
-  std::vector<int> count_;             ///< its real rows (<= rows_)
-  std::vector<int> separator_;         ///< first row of each separator block
-  BandedMatrix block_matrix_;          ///< scratch of factor()
-  BandedLdlt block_factor_;            ///< scratch of factor()
-  std::vector<double> lane_lower_;     ///< (rows_ + b) b lanes, interleaved (simd/kernels.hpp)
-  std::vector<double> lane_inv_diag_;  ///< rows_ lanes
-  mutable std::vector<double> stored_rhs_, stored_x_;  ///< storage_size(), scratch of solve()
-  std::vector<int> storage_;                           ///< storage_index() of every unknown
+  std::vector<int> start_;        ///< first row of each interior block
+  std::vector<int> count_;        ///< its real rows (<= rows_)
+  std::vector<int> separator_;    ///< first row of each separator block
+  BandedMatrix block_matrix_;     ///< scratch of factor()
+  BandedLdlt block_factor_;       ///< scratch of factor()
+  AlignedDoubles lane_lower_;     ///< (rows_ + b) b lanes, interleaved (simd/kernels.hpp)
+  AlignedDoubles lane_inv_diag_;  ///< rows_ lanes
+  mutable AlignedDoubles stored_rhs_, stored_x_;  ///< storage_size(), scratch of solve()
+  std::vector<int> storage_;                      ///< storage_index() of every unknown
   // Couplings A(i, g) of separator rows g to interior rows i (storage index): row g's entries
   // at [coupling_begin_[s], coupling_begin_[s + 1]) for separator unknown s.
   std::vector<int> coupling_begin_, coupling_row_;
@@ -167,8 +187,8 @@ class BandedPartitionedLdlt {
   // rows_ - bottom_rows_ + r. Zero where a block has no such separator.
   int top_rows_ = 0;
   int bottom_rows_ = 0;
-  std::vector<double> top_spikes_, bottom_spikes_;
-  mutable std::vector<double> side_x_;  ///< 2 b lanes: separator values seen by each block
+  AlignedDoubles top_spikes_, bottom_spikes_;
+  mutable AlignedDoubles side_x_;  ///< 2 b lanes: separator values seen by each block
 };
 
 /// Solves (A + sum_k c_k g_k g_k^T) x = r with A factorised once, for the FE step's slack

@@ -47,7 +47,11 @@ struct FeContactPoint {
 /// by the phases of FeDynamics without allocation.
 struct FeData {
   // ---- state ----
-  Eigen::VectorXd u, v, a;   ///< stored; m, m/s, m/s^2: deviations from statics
+  /// Stored; m, m/s, m/s^2: deviations from statics. u and v are current only while
+  /// `state_stored`: the fused corrector/predictor pass leaves them out, and they follow from
+  /// the next predictors and a (FeDynamics::displacement(), velocity(), sync_state()).
+  Eigen::VectorXd u, v, a;
+  bool state_stored = true;
   Eigen::VectorXd internal;  ///< stored; N, C v + f_int(u) at the current time (HHT)
   // K0 up and K0 vp at the next step's predictors, kept by the Newmark recursion itself (K0 a1
   // follows from the solved equation), so that no product with K0 is needed per step; made
@@ -166,6 +170,15 @@ struct FeDynamics {
                 std::span<const double> previous, RunStatistics& statistics) const;
   /// Initial accelerations consistent with the contact `forces` at t = 0: M a = sum F n.
   void start(FeData& d, std::span<const double> forces) const;
+
+  // ---- state ----
+  /// m and m/s, displacement and velocity of stored DOF i now: u_i and v_i, or when the last
+  /// step did not store them, v = vp - (1 - gamma) dt a and u = up - dt v - (1/2 - beta) dt^2 a
+  /// from the next predictors up, vp and the acceleration a.
+  double displacement(const FeData& d, int i) const;
+  double velocity(const FeData& d, int i) const;
+  /// Make d.u and d.v current (O(n); before reading them whole).
+  void sync_state(FeData& d) const;
 
   // ---- outputs ----
   /// m, dynamic displacement of the wire at contact point `point` (current time).

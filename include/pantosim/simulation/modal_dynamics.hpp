@@ -36,8 +36,9 @@ StepCheck check_step(const ModalBasis& modes, const std::vector<MovingPantograph
 
 /// Work space of one modal evaluation; nothing in it is resized while stepping.
 struct ModalScratch {
-  Eigen::VectorXd sines;          ///< M, sine terms at one position
+  Eigen::VectorXd sines;          ///< M rounded up to 4: sine terms at one position
   Eigen::MatrixXd load;           ///< N x points, mode shapes at each contact point
+  Eigen::VectorXd located_at;     ///< m per point: where its column of `load` was made (NaN: none)
   Eigen::VectorXd snapshot_work;  ///< M, modal sum per wire for a snapshot
 };
 
@@ -60,7 +61,9 @@ struct ModalDynamics {
   /// A work space for `num_points` contact points.
   ModalScratch make_scratch(int num_points) const;
   /// Mode shapes of the contact wire at x into column `point` of the load (zero off the line:
-  /// the pinned ends hold the wire at zero there).
+  /// the pinned ends hold the wire at zero there). Nothing to do when the point was last located
+  /// at the same x: the shapes depend on x alone, and RK4 asks for each x twice (its two
+  /// midpoint stages; its last stage and the next step's first).
   void locate(double x, int point, ModalScratch& scratch) const;
   /// Displacement (m) and velocity (m/s) of the contact wire at contact point `point` (located
   /// by locate()) for the modal state `y`.
@@ -77,38 +80,49 @@ struct ModalDynamics {
                   std::span<double> out) const;
 };
 
-// The per-evaluation functions are inline: the run loop calls them at every RK4 stage.
-
-inline void ModalDynamics::locate(double x, int point, ModalScratch& s) const {
-  auto load = s.load.col(point);
-  if (x >= 0.0 && x <= length) {
-    // Mode shapes at the contact point: phi_i(x) = sum_m B_im sin(m pi x / L) (B.5).
-    sine_terms_at(x, length, sine_terms, s.sines.data());
-    load.noalias() = contact_coefficients * s.sines;
-  } else {
-    load.setZero();  // off the modelled line: the pinned ends hold the wire at zero
-  }
-}
+// The per-evaluation functions but locate() are inline: the run loop calls them at every RK4
+// stage (locate() mostly finds its point already located).
 
 inline void ModalDynamics::contact_motion(const Eigen::VectorXd& y, int point,
                                           const ModalScratch& s, double& height,
                                           double& velocity) const {
-  const auto load = s.load.col(point);
-  height = load.dot(y.head(num_modes));
-  velocity = load.dot(y.segment(num_modes, num_modes));
+  const int N = num_modes;
+  const double* load = s.load.col(point).data();
+  const double* z = y.data();
+  double h = 0.0;
+  double v = 0.0;
+  for (int i = 0; i < N; ++i) {
+    h += load[i] * z[i];
+    v += load[i] * z[N + i];
+  }
+  height = h;
+  velocity = v;
 }
 
 inline void ModalDynamics::rate(const Eigen::VectorXd& y, const ModalScratch& s,
                                 const Eigen::VectorXd& forces, Eigen::VectorXd& dy) const {
   // M_i z'' + 2 zeta_i omega_i M_i z' + omega_i^2 M_i z = Q_i, Q_i = sum_c F_c phi_i(x_c)  (A.8, B.6)
+  // Plain loops: N is tens and the points are few, sizes at which a general product costs more
+  // in its dispatch than in its arithmetic.
   const int N = num_modes;
-  const auto z = y.head(N);
-  const auto zdot = y.segment(N, N);
-  dy.head(N) = zdot;
-  dy.segment(N, N).noalias() = s.load * forces;
-  dy.segment(N, N).array() = dy.segment(N, N).array() * inverse_modal_mass.array() -
-                             two_zeta_omega.array() * zdot.array() -
-                             omega_squared.array() * z.array();
+  const int C = static_cast<int>(s.load.cols());
+  const double* z = y.data();
+  const double* zdot = z + N;
+  double* rate_z = dy.data();
+  double* rate_zdot = rate_z + N;
+  for (int i = 0; i < N; ++i) {
+    rate_z[i] = zdot[i];
+    rate_zdot[i] = 0.0;
+  }
+  const double* column = s.load.data();
+  for (int c = 0; c < C; ++c, column += N) {
+    const double f = forces[c];
+    for (int i = 0; i < N; ++i) rate_zdot[i] += column[i] * f;
+  }
+  for (int i = 0; i < N; ++i) {
+    rate_zdot[i] = rate_zdot[i] * inverse_modal_mass[i] - two_zeta_omega[i] * zdot[i] -
+                   omega_squared[i] * z[i];
+  }
 }
 
 inline double ModalDynamics::support_uplift(const Eigen::VectorXd& y, int support) const {

@@ -444,7 +444,11 @@
       }
       ctx.fillStyle = tr.color;
       ctx.font = `${11 * d}px system-ui, sans-serif`;
-      ctx.fillText(tr.label, Math.min(px + 10 * d, u.bbox.left + u.bbox.width - 60 * d), bottom - 6 * d);
+      // right of the mast, kept inside the plot, one line per pantograph so that close ones
+      // do not write over each other
+      const width = ctx.measureText(tr.label).width;
+      const lx = Math.max(u.bbox.left + 2 * d, Math.min(px + 10 * d, u.bbox.left + u.bbox.width - width - 4 * d));
+      ctx.fillText(tr.label, lx, bottom - 6 * d - i * 13 * d);
       ctx.restore();
     });
   }

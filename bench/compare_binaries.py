@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""Before/after timing of two builds of pantosim_bench in one sitting.
+
+Runs the two binaries in alternation (A, B, A, B, ...) so that both see the same state of the
+machine, each round with Google Benchmark's repetitions, and prints a Markdown table: per
+benchmark the median over all rounds of each binary's per-iteration wall time and the ratio
+after / before. Benchmarks only one binary has are listed apart.
+
+    bench/compare_binaries.py BEFORE_BIN AFTER_BIN [--filter REGEX] [--rounds 3]
+        [--repetitions 3] [--env NAME=VALUE ...] [--after-env NAME=VALUE ...] [--taskset CPU]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+
+def run_once(binary: str, regex: str, repetitions: int, env: dict[str, str],
+             cpu: str | None) -> dict[str, list[float]]:
+    """Per-iteration wall time (ns) of every repetition of every benchmark, by name."""
+    with tempfile.NamedTemporaryFile(suffix=".json") as out:
+        command = [binary, f"--benchmark_filter={regex}",
+                   f"--benchmark_repetitions={repetitions}",
+                   f"--benchmark_out={out.name}", "--benchmark_out_format=json"]
+        if cpu is not None:
+            command = ["taskset", "-c", cpu] + command
+        subprocess.run(command, check=True, env=env, stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL)
+        data = json.load(open(out.name))
+    scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+    times: dict[str, list[float]] = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type") != "iteration":
+            continue
+        times.setdefault(b["run_name"], []).append(b["real_time"] * scale[b["time_unit"]])
+    return times
+
+
+def show(ns: float) -> str:
+    for unit, factor in (("s", 1e9), ("ms", 1e6), ("µs", 1e3)):
+        if ns >= factor:
+            return f"{ns / factor:.3g} {unit}"
+    return f"{ns:.3g} ns"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("before")
+    parser.add_argument("after")
+    parser.add_argument("--filter", default=".", help="benchmark regex (default: all)")
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--repetitions", type=int, default=3)
+    parser.add_argument("--env", action="append", default=[], help="NAME=VALUE for both runs")
+    parser.add_argument("--after-env", action="append", default=[],
+                        help="NAME=VALUE for the after binary only (e.g. its benchmark case)")
+    parser.add_argument("--taskset", default=None, help="CPU list for taskset -c")
+    args = parser.parse_args(argv)
+    env = dict(os.environ)
+    for item in args.env:
+        name, _, value = item.partition("=")
+        env[name] = value
+    after_env = dict(env)
+    for item in args.after_env:
+        name, _, value = item.partition("=")
+        after_env[name] = value
+    before: dict[str, list[float]] = {}
+    after: dict[str, list[float]] = {}
+    for r in range(args.rounds):
+        for binary, into, binary_env in ((args.before, before, env),
+                                         (args.after, after, after_env)):
+            for name, values in run_once(binary, args.filter, args.repetitions, binary_env,
+                                         args.taskset).items():
+                into.setdefault(name, []).extend(values)
+        print(f"round {r + 1} of {args.rounds} done", file=sys.stderr)
+    print("| benchmark | before (median) | after (median) | after / before |")
+    print("|---|---|---|---|")
+    for name in before:
+        if name not in after:
+            continue
+        b = statistics.median(before[name])
+        a = statistics.median(after[name])
+        print(f"| `{name}` | {show(b)} | {show(a)} | {a / b:.3f} |")
+    only_before = [n for n in before if n not in after]
+    only_after = [n for n in after if n not in before]
+    if only_before:
+        print("\nOnly before: " + ", ".join(f"`{n}`" for n in only_before))
+    if only_after:
+        print("\nOnly after: " + ", ".join(f"`{n}`" for n in only_after))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
