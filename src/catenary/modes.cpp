@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../simd/kernels.hpp"
 #include "pantosim/error.hpp"
 
 namespace pantosim {
@@ -199,23 +200,32 @@ Level solve_level(const CatenaryModel& model, const ModalSpec& modal, int M, boo
   basis.coefficients.resize(W * M, N);
 
   // Sample every wire at 16 points per half-wave of the highest term to scale each shape to a
-  // largest displacement of +1.
+  // largest displacement of +1 (per mode, the first sample of largest magnitude over the wires
+  // in order sets the sign). All kept modes of a wire at a point at once, by the SIMD kernel the
+  // run's contact-point query uses.
   const int num_samples = 16 * M + 1;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> sines(num_samples, M);
-  for (int k = 0; k < num_samples; ++k) {
-    sine_terms_at(model.length * k / (num_samples - 1), model.length, M, sines.row(k).data());
+  const simd::Kernels& kernels = simd::simd_kernels();
+  Eigen::MatrixXd shapes_of_wire(N, M);  // row i: mode i's sine amplitudes on one wire
+  std::vector<double> sines(static_cast<size_t>((M + 3) / 4 * 4));
+  Eigen::VectorXd at_point(N);
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(N);
+  for (int w = 0; w < W; ++w) {
+    for (int j = 0; j < N; ++j) {
+      shapes_of_wire.row(j) =
+          solver.eigenvectors().col(keep[static_cast<size_t>(j)]).segment(w * M, M).transpose();
+    }
+    for (int k = 0; k < num_samples; ++k) {
+      const double theta = std::numbers::pi * k / (num_samples - 1);
+      kernels.mode_shapes(N, M, shapes_of_wire.data(), std::sin(theta), std::cos(theta),
+                          sines.data(), at_point.data());
+      for (int j = 0; j < N; ++j) {
+        if (std::abs(at_point(j)) > std::abs(peak(j))) peak(j) = at_point(j);
+      }
+    }
   }
   for (int j = 0; j < N; ++j) {
     const int i = keep[static_cast<size_t>(j)];
-    Eigen::VectorXd phi = solver.eigenvectors().col(i);
-    double peak = 0.0;
-    for (int w = 0; w < W; ++w) {
-      const Eigen::VectorXd y = sines * phi.segment(w * M, M);
-      for (int k = 0; k < y.size(); ++k) {
-        if (std::abs(y(k)) > std::abs(peak)) peak = y(k);
-      }
-    }
-    phi /= peak;
+    const Eigen::VectorXd phi = solver.eigenvectors().col(i) / peak(j);
     basis.coefficients.col(j) = phi;
     basis.omega(j) = std::sqrt(std::max(lambda(i), 0.0));
     basis.modal_mass(j) = phi.dot(fl.mass * phi);
