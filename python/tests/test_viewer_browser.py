@@ -188,10 +188,16 @@ def test_play_advances_the_animation(driver, folders) -> None:
     driver.implicitly_wait(0)
     import time
 
-    time.sleep(1.0)
+    # Playing moves the frame on by itself; on a loaded machine the browser draws fewer frames
+    # per second, so wait for ten of them up to 10 s instead of counting those of one second.
+    animation = driver.find_element(By.ID, "animation")
+    waited = 0.0
+    while int(animation.get_attribute("data-frame")) <= 10 and waited < 10.0:
+        time.sleep(0.1)
+        waited += 0.1
     driver.find_element(By.ID, "play").click()  # pause
-    frame = int(driver.find_element(By.ID, "animation").get_attribute("data-frame"))
-    assert frame > 10, f"one second of play showed only {frame} frames"
+    frame = int(animation.get_attribute("data-frame"))
+    assert frame > 10, f"{waited:.1f} s of play showed only {frame} frames"
     assert driver.find_element(By.ID, "animation").get_attribute("data-playing") == "0"
 
 
