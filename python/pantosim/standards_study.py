@@ -18,7 +18,6 @@ is byte-deterministic (fixed formats, no timings). Exit status: 0 ok, 2 bad inpu
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
@@ -29,8 +28,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from . import InputError
 from .document import Document, plain, to_html, to_markdown
+from .studies.command import study_main
 
 # ---- what study.toml asks for -------------------------------------------------------------------
 
@@ -541,27 +540,11 @@ def _write_bytes(path: Path, data: bytes) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(
-        prog="pantosim study standards",
-        description="Run the standards' reference cases and their variants; write the report.")
-    parser.add_argument("--out", required=True, metavar="DIR")
-    parser.add_argument("--cases", default="cases/standards", metavar="DIR",
-                        help="folder of the standards cases and study.toml")
-    parser.add_argument("--docs", metavar="DIR",
-                        help="also write DIR/standards.md and DIR/figures/*.png")
-    parser.add_argument("--no-figures", action="store_true", help="tables and report only")
-    parser.add_argument("--jobs", "-j", type=int, default=0, help="threads (0 = all cores)")
-    parser.add_argument("--quiet", "-q", action="store_true")
-    args = parser.parse_args(argv)
-    try:
-        return run_study(Path(args.cases), Path(args.out), Path(args.docs) if args.docs else None,
-                         not args.no_figures, args.jobs, args.quiet)
-    except (FileNotFoundError, InputError, StudyFileError) as e:
-        print(f"pantosim study: error: {e}", file=sys.stderr)
-        return 2
-    except Exception as e:  # noqa: BLE001 - one line, as the C++ command line
-        print(f"pantosim study: error: {type(e).__name__}: {e}", file=sys.stderr)
-        return 1
+    return study_main(
+        argv, name="standards",
+        description="Run the standards' reference cases and their variants; write the report.",
+        default_cases="cases/standards", cases_help="folder of the standards cases and study.toml",
+        report="standards.md", run_study=run_study, file_errors=(StudyFileError,))
 
 
 if __name__ == "__main__":

@@ -24,36 +24,20 @@ input (no reference file, a bad reference file or case), 1 anything else.
 
 from __future__ import annotations
 
-import argparse
 import sys
 from collections.abc import Sequence
-from pathlib import Path
 
-from . import InputError
+from .studies.command import study_main
 from .studies.reference import ReferenceFileError
 from .studies.thesis import run_study
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="pantosim study thesis",
-                                     description="Reproduce the thesis's Chapter 4 and report the differences.")
-    parser.add_argument("--out", required=True, metavar="DIR")
-    parser.add_argument("--cases", default="cases/thesis", metavar="DIR",
-                        help="folder of the thesis case files and reference.toml")
-    parser.add_argument("--docs", metavar="DIR", help="also write DIR/thesis.md and DIR/figures/*.png")
-    parser.add_argument("--no-figures", action="store_true", help="tables and report only")
-    parser.add_argument("--jobs", "-j", type=int, default=0, help="threads (0 = all cores)")
-    parser.add_argument("--quiet", "-q", action="store_true")
-    args = parser.parse_args(argv)
-    try:
-        return run_study(Path(args.cases), Path(args.out), Path(args.docs) if args.docs else None,
-                         not args.no_figures, args.jobs, args.quiet)
-    except (FileNotFoundError, InputError, ReferenceFileError) as e:
-        print(f"pantosim study: error: {e}", file=sys.stderr)
-        return 2
-    except Exception as e:  # noqa: BLE001 - one line, as the C++ command line
-        print(f"pantosim study: error: {type(e).__name__}: {e}", file=sys.stderr)
-        return 1
+    return study_main(
+        argv, name="thesis",
+        description="Reproduce the thesis's Chapter 4 and report the differences.",
+        default_cases="cases/thesis", cases_help="folder of the thesis case files and reference.toml",
+        report="thesis.md", run_study=run_study, file_errors=(ReferenceFileError,))
 
 
 if __name__ == "__main__":
