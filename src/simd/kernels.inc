@@ -299,7 +299,14 @@ double correct(const StepPass& p) {
 // over the terms instead, with gathers). Two doubles wide with SSE2, four with AVX2/AVX-512.
 constexpr int kWidth = kLanes >= 8 ? 4 : 2;
 using Vec = double __attribute__((vector_size(kWidth * sizeof(double))));
-using UnalignedVec = double __attribute__((vector_size(kWidth * sizeof(double)), aligned(8)));
+
+// Unaligned vector load and store (by memcpy: defined for any address, one instruction).
+inline Vec load_vec(const double* p) {
+  Vec v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store_vec(double* p, Vec v) { __builtin_memcpy(p, &v, sizeof v); }
 
 // The odd and the even terms are summed apart (two dependency chains per register, half as
 // long), then added.
@@ -309,26 +316,23 @@ void shape_rows(int rows, int terms, int i0, const double* __restrict a,
   Vec odd[V];
   Vec even[V];
   for (int k = 0; k < V; ++k) odd[k] = even[k] = Vec{};
-  const auto column = [&](int n) {
-    return reinterpret_cast<const UnalignedVec*>(a + static_cast<long>(n) * rows + i0);
-  };
+  const auto column = [&](int n) { return a + static_cast<long>(n) * rows + i0; };
   int n = 0;
   for (; n + 2 <= terms; n += 2) {
-    const auto* first = column(n);
-    const auto* second = column(n + 1);
+    const double* first = column(n);
+    const double* second = column(n + 1);
     const double s1 = sines[n];
     const double s2 = sines[n + 1];
     for (int k = 0; k < V; ++k) {
-      odd[k] += first[k] * s1;
-      even[k] += second[k] * s2;
+      odd[k] += load_vec(first + k * kWidth) * s1;
+      even[k] += load_vec(second + k * kWidth) * s2;
     }
   }
   if (n < terms) {
-    const auto* last = column(n);
-    for (int k = 0; k < V; ++k) odd[k] += last[k] * sines[n];
+    const double* last = column(n);
+    for (int k = 0; k < V; ++k) odd[k] += load_vec(last + k * kWidth) * sines[n];
   }
-  auto* o = reinterpret_cast<UnalignedVec*>(out + i0);
-  for (int k = 0; k < V; ++k) o[k] = odd[k] + even[k];
+  for (int k = 0; k < V; ++k) store_vec(out + i0 + k * kWidth, odd[k] + even[k]);
 }
 
 // One row, for the last rows % kWidth.
