@@ -40,20 +40,25 @@ void mass_times(const FeDynamics& m, const double* x, double* y) {
   }
 }
 
+// sum_j N_j value(index_j) over the contact point's shape functions, skipping fixed DOFs (-1).
+template <class Value>
+double contact_sum(const FeContactPoint& c, const std::array<int, 4>& index, Value value) {
+  double s = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    const int i = index[static_cast<size_t>(j)];
+    if (i >= 0) s += c.shape[static_cast<size_t>(j)] * value(i);
+  }
+  return s;
+}
+
 // A stored vector at the contact point.
 double contact_value(const FeContactPoint& c, const Eigen::VectorXd& x) {
-  double s = 0.0;
-  for (int j = 0; j < 4; ++j)
-    s += c.shape[static_cast<size_t>(j)] * at(x, c.stored[static_cast<size_t>(j)]);
-  return s;
+  return contact_sum(c, c.stored, [&](int i) { return x(i); });
 }
 
 // A vector in model DOF order (a local response) at the contact point.
 double contact_response(const FeContactPoint& c, const Eigen::VectorXd& x) {
-  double s = 0.0;
-  for (int j = 0; j < 4; ++j)
-    s += c.shape[static_cast<size_t>(j)] * at(x, c.dofs[static_cast<size_t>(j)]);
-  return s;
+  return contact_sum(c, c.dofs, [&](int i) { return x(i); });
 }
 
 // y = A x for stored x and y, through the model-order product of `matrix` (K0 by rows, or a
@@ -643,12 +648,7 @@ void FeDynamics::sync_state(FeData& d) const {
 
 double FeDynamics::contact_displacement(const FeData& d, int point) const {
   const FeContactPoint& c = d.contact[static_cast<size_t>(point)];
-  double s = 0.0;
-  for (int j = 0; j < 4; ++j) {
-    const int i = c.stored[static_cast<size_t>(j)];
-    if (i >= 0) s += c.shape[static_cast<size_t>(j)] * displacement(d, i);
-  }
-  return s;
+  return contact_sum(c, c.stored, [&](int i) { return displacement(d, i); });
 }
 
 double FeDynamics::support_uplift(const FeData& d, int support) const {
