@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace pantosim {
 
@@ -83,6 +84,84 @@ void BandedRows::multiply(const double* x, double* y) const {
     y[i] = s;
   }
   for (int i = std::max(b, n - b); i < n; ++i) edge(i);
+}
+
+StoredBandedProduct::StoredBandedProduct(const BandedMatrix& a, const BandedPartitionedLdlt& layout)
+    : size_(layout.storage_size()), kernels_(layout.kernels_) {
+  if (a.size() != layout.size()) {
+    throw std::invalid_argument("StoredBandedProduct: the matrix and the layout differ in size");
+  }
+  if (!layout.partitioned_) {
+    whole_ = BandedRows(a);
+    return;
+  }
+  rows_ = layout.rows_;
+  lanes_ = layout.lanes_;
+  const int n = a.size();
+  const int b = a.bandwidth();
+  // The interior block of natural row i, or -1 in a separator.
+  const auto block_of = [&](int i) {
+    const int j = i / (layout.rows_ + layout.b_);
+    return i - layout.start_[static_cast<size_t>(j)] < layout.rows_ ? j : -1;
+  };
+  const auto inside = [&](int i, int c) { return block_of(i) >= 0 && block_of(i) == block_of(c); };
+  // Distances with an entry in at least 1/8 of the rows go to the kernel (one vector
+  // multiply-add per row each), the others to the list.
+  std::vector<int> count(static_cast<size_t>(b) + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int c = std::max(0, i - b); c < i; ++c) {
+      if (a(i, c) != 0.0 && inside(i, c)) ++count[static_cast<size_t>(i - c)];
+    }
+  }
+  std::vector<int> slot(static_cast<size_t>(b) + 1, -1);
+  for (int dist = 1; dist <= b; ++dist) {
+    if (8L * count[static_cast<size_t>(dist)] >= n) {
+      slot[static_cast<size_t>(dist)] = static_cast<int>(distance_.size());
+      distance_.push_back(dist);
+    }
+  }
+  const size_t uP = static_cast<size_t>(lanes_);
+  const size_t nu = distance_.size();
+  lower_.assign(static_cast<size_t>(rows_) * nu * uP, 0.0);
+  diag_.assign(static_cast<size_t>(rows_) * uP, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const int bi = block_of(i);
+    for (int c = std::max(0, i - b); c <= std::min(n - 1, i + b); ++c) {
+      const double v = a(i, c);
+      if (v == 0.0) continue;
+      const size_t r =
+          bi >= 0 ? static_cast<size_t>(i - layout.start_[static_cast<size_t>(bi)]) : 0;
+      if (c == i && bi >= 0) {
+        diag_[r * uP + static_cast<size_t>(bi)] = v;
+        continue;
+      }
+      if (inside(i, c) && slot[static_cast<size_t>(std::abs(i - c))] >= 0) {
+        // The kernel reads the upper entries from the lower ones.
+        if (c < i) {
+          const size_t u = static_cast<size_t>(slot[static_cast<size_t>(i - c)]);
+          lower_[(r * nu + u) * uP + static_cast<size_t>(bi)] = v;
+        }
+        continue;
+      }
+      rest_row_.push_back(layout.storage_index(i));
+      rest_column_.push_back(layout.storage_index(c));
+      rest_value_.push_back(v);
+    }
+  }
+}
+
+void StoredBandedProduct::multiply(const double* x, double* y) const {
+  if (rows_ == 0) {
+    whole_.multiply(x, y);
+    return;
+  }
+  static_cast<const simd::Kernels*>(kernels_)->lane_product(static_cast<int>(distance_.size()),
+                                                            distance_.data(), rows_, lower_.data(),
+                                                            diag_.data(), x, y);
+  std::fill(y + static_cast<long>(rows_) * lanes_, y + size_, 0.0);
+  for (size_t k = 0; k < rest_value_.size(); ++k) {
+    y[rest_row_[k]] += rest_value_[k] * x[rest_column_[k]];
+  }
 }
 
 bool BandedLdlt::factor(const BandedMatrix& a) {

@@ -16,8 +16,9 @@ struct StepPass {
   double cm1, inv_ck;  // 1 + (1+alpha) gamma dt aR; 1 / ((1+alpha)(gamma dt bR + beta dt^2))
   double c_up, c_vp;   // K0 a1 weights advancing K0 up and K0 vp
   double inv_1pal;     // 1 / (1 + alpha)
-  bool lumped;         // `mass` is the diagonal of M; else M vp (predict) or M a1 (correct)
+  bool lumped;         // `mass` is the diagonal of M; else M a1 (correct, correct_predict)
   const double* mass;
+  double* mv;  // consistent mass: M vp (read by predict, advanced by correct_predict)
   double* u;
   double* v;  // state at the start of the step, updated by correct
   double* a;  // acceleration at the start (predict); the solved a1 (correct)
@@ -42,16 +43,23 @@ struct Kernels {
   /// x[r lanes + j] -= sum_q g[(r b + q) lanes + j] side[q lanes + j] for r < rows: the spike
   /// correction of BandedPartitionedLdlt (the separators' values `side` seen by each lane).
   void (*spike_correct)(int b, int rows, const double* g, const double* side, double* x);
-  /// Predictors up, vp and base = alpha r0 - (1+alpha)(K0 up + bR K0 vp + aR M vp).
+  /// y = A x for `lanes` independent symmetric band matrices in a compact lane layout that
+  /// keeps only `nu` distances from the diagonal, dist[0..nu): A(r, r - dist[u]) at
+  /// lower[(r nu + u) lanes + j] (zero where it reaches outside the lane's rows), A(r, r) at
+  /// diag[r lanes + j]; y[r lanes + j] for r < rows. x and y distinct.
+  void (*lane_product)(int nu, const int* dist, int rows, const double* lower, const double* diag,
+                       const double* x, double* y);
+  /// Predictors up, vp and base = alpha r0 - (1+alpha)(K0 up + bR K0 vp + aR M vp) (M vp from
+  /// `mv` with a consistent mass).
   void (*predict)(const StepPass& p);
   /// Newmark corrector from a1 (in a): u, v; K0 a1 = (S0 a1 - cm1 M a1) / ck from S0 a1
   /// (in base) advances ku, kv; r <- (alpha r - M a1) / (1 + alpha). Returns a sum that is
   /// finite if and only if every new u and v is.
   double (*correct)(const StepPass& p);
-  /// correct, then at once predict for the next step on the new state (lumped mass only); the
-  /// caller adds the sparse changes of r made after the corrector to base (times alpha). u and
-  /// v are not written (two streams fewer): they follow from the new predictors and a
-  /// (FeDynamics::displacement()).
+  /// correct, then at once predict for the next step on the new state (with a consistent mass
+  /// M vp advances in `mv` by dt M a1); the caller adds the sparse changes of r made after the
+  /// corrector to base (times alpha). u and v are not written (two streams fewer): they follow
+  /// from the new predictors and a (FeDynamics::displacement()).
   double (*correct_predict)(const StepPass& p);
   /// The modal method's contact-point query: out[i] = sum_{n=1..terms} a[i + (n-1) rows]
   /// sin(n theta) for i < rows (`a` column-major, rows x terms), from s1 = sin(theta) and

@@ -147,6 +147,71 @@ void spike_correct(int b, int rows, const double* __restrict g, const double* __
   }
 }
 
+// Row r of y = A x for `lanes` symmetric band matrices in the compact lane layout of
+// Kernels::lane_product: the diagonal, the lower entries A(r, r - d_u), then the upper ones
+// A(r, r + d_u) = A(r + d_u, r), which are entry u of row r + d_u. NU > 0: the number of
+// distances as a constant; kChecked: r may be within d_u rows of either end.
+template <int NU, bool kChecked>
+inline void product_row(int nu, const int* __restrict dist, int rows, int r,
+                        const double* __restrict lower, const double* __restrict diag,
+                        const double* __restrict x, double* __restrict y) {
+  constexpr int P = kLanes;
+  if constexpr (NU > 0) nu = NU;
+  const long rp = static_cast<long>(r) * P;
+  double s[P];
+  for (int j = 0; j < P; ++j) s[j] = diag[rp + j] * x[rp + j];
+  for (int u = 0; u < nu; ++u) {
+    const int c = r - dist[u];
+    if (kChecked && c < 0) continue;
+    const double* l = lower + (static_cast<long>(r) * nu + u) * P;
+    const double* xc = x + static_cast<long>(c) * P;
+    for (int j = 0; j < P; ++j) s[j] += l[j] * xc[j];
+  }
+  for (int u = 0; u < nu; ++u) {
+    const int c = r + dist[u];
+    if (kChecked && c >= rows) continue;
+    const double* l = lower + (static_cast<long>(c) * nu + u) * P;
+    const double* xc = x + static_cast<long>(c) * P;
+    for (int j = 0; j < P; ++j) s[j] += l[j] * xc[j];
+  }
+  for (int j = 0; j < P; ++j) y[rp + j] = s[j];
+}
+
+template <int NU>
+void product_rows(int nu, const int* dist, int reach, int rows, const double* lower,
+                  const double* diag, const double* x, double* y) {
+  const int edge = reach < rows ? reach : rows;
+  for (int r = 0; r < edge; ++r) product_row<NU, true>(nu, dist, rows, r, lower, diag, x, y);
+  for (int r = edge; r < rows - reach; ++r)
+    product_row<NU, false>(nu, dist, rows, r, lower, diag, x, y);
+  for (int r = edge > rows - reach ? edge : rows - reach; r < rows; ++r)
+    product_row<NU, true>(nu, dist, rows, r, lower, diag, x, y);
+}
+
+void lane_product(int nu, const int* dist, int rows, const double* lower, const double* diag,
+                  const double* x, double* y) {
+  int reach = 0;
+  for (int u = 0; u < nu; ++u) reach = dist[u] > reach ? dist[u] : reach;
+  switch (nu) {
+    case 0:
+      return product_rows<0>(0, dist, reach, rows, lower, diag, x, y);
+    case 1:
+      return product_rows<1>(nu, dist, reach, rows, lower, diag, x, y);
+    case 2:
+      return product_rows<2>(nu, dist, reach, rows, lower, diag, x, y);
+    case 3:
+      return product_rows<3>(nu, dist, reach, rows, lower, diag, x, y);
+    case 4:
+      return product_rows<4>(nu, dist, reach, rows, lower, diag, x, y);
+    case 5:
+      return product_rows<5>(nu, dist, reach, rows, lower, diag, x, y);
+    case 6:
+      return product_rows<6>(nu, dist, reach, rows, lower, diag, x, y);
+    default:
+      return product_rows<0>(nu, dist, reach, rows, lower, diag, x, y);
+  }
+}
+
 // The loops take every vector as a __restrict parameter, so that the compiler knows the
 // stores alias neither each other nor the constants, and vectorises them.
 template <bool kLumped>
@@ -209,81 +274,78 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0,
   return sum;
 }
 
-// correct_loop<true>, then at once the next step's predict_loop<true> on the new state (one
-// pass over memory instead of two). The caller adds the sparse changes of r made after the
-// corrector to base.
-double correct_predict_loop(int n, const StepPass& c, const double* __restrict a0,
+// correct_loop, then at once the next step's predict_loop on the new state (one pass over
+// memory instead of two). With a consistent mass, M a1 is in `m` and M vp is advanced in `mv`
+// by vp1 = vp0 + dt a1. The caller adds the sparse changes of r made after the corrector to
+// base.
+template <bool kLumped>
+inline double correct_predict_at(int k, const StepPass& c, const double* __restrict a0,
+                                 double* __restrict up, double* __restrict vp,
+                                 double* __restrict base, const double* __restrict m,
+                                 double* __restrict mv, double* __restrict ku,
+                                 double* __restrict kv, double* __restrict r) {
+  const double a1 = a0[k];
+  const double ma1 = kLumped ? m[k] * a1 : m[k];
+  const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
+  const double uk = up[k] + c.bu * a1;
+  const double vk = vp[k] + c.gv * a1;
+  const double kvk = kv[k];
+  const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
+  const double kvn = kvk + c.c_vp * ka;
+  ku[k] = kuk;
+  kv[k] = kvn;
+  const double rk = (c.al * r[k] - ma1) * c.inv_1pal;
+  r[k] = rk;
+  // Next step's predictors.
+  const double vpk = vk + c.cvel * a1;
+  up[k] = uk + c.dt * vk + c.cu * a1;
+  vp[k] = vpk;
+  double mvp;
+  if constexpr (kLumped) {
+    mvp = m[k] * vpk;
+  } else {
+    mvp = mv[k] + c.dt * ma1;
+    mv[k] = mvp;
+  }
+  base[k] = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * mvp);
+  return 0.0 * uk + 0.0 * vk;
+}
+
+template <bool kLumped>
+double correct_predict_loop(int n, const StepPass& constants, const double* __restrict a0,
                             double* __restrict up, double* __restrict vp, double* __restrict base,
-                            const double* __restrict m, double* __restrict ku,
-                            double* __restrict kv, double* __restrict r) {
+                            const double* __restrict m, double* __restrict mv,
+                            double* __restrict ku, double* __restrict kv, double* __restrict r) {
   constexpr int P = kLanes;
+  const StepPass c = constants;  // a local copy, which no store of the loop can alias
   double finite[P];
   for (int j = 0; j < P; ++j) finite[j] = 0.0;
   // Blocks of P with the partial sums indexed by the inner loop, as in correct_loop, so that
   // the loop is vectorised; then the remainder.
   int i = 0;
   for (; i + P <= n; i += P) {
-    for (int j = 0; j < P; ++j) {
-      const int k = i + j;
-      const double a1 = a0[k];
-      const double ma1 = m[k] * a1;
-      const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
-      const double uk = up[k] + c.bu * a1;
-      const double vk = vp[k] + c.gv * a1;
-      const double kvk = kv[k];
-      const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
-      const double kvn = kvk + c.c_vp * ka;
-      ku[k] = kuk;
-      kv[k] = kvn;
-      const double rk = (c.al * r[k] - ma1) * c.inv_1pal;
-      r[k] = rk;
-      // Next step's predictors.
-      const double vpk = vk + c.cvel * a1;
-      up[k] = uk + c.dt * vk + c.cu * a1;
-      vp[k] = vpk;
-      const double bk = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * m[k] * vpk);
-      base[k] = bk;
-      finite[j] += 0.0 * uk + 0.0 * vk;
-    }
+    for (int j = 0; j < P; ++j)
+      finite[j] += correct_predict_at<kLumped>(i + j, c, a0, up, vp, base, m, mv, ku, kv, r);
   }
-  for (; i < n; ++i) {
-    {
-      const int k = i;
-      const double a1 = a0[k];
-      const double ma1 = m[k] * a1;
-      const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
-      const double uk = up[k] + c.bu * a1;
-      const double vk = vp[k] + c.gv * a1;
-      const double kvk = kv[k];
-      const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
-      const double kvn = kvk + c.c_vp * ka;
-      ku[k] = kuk;
-      kv[k] = kvn;
-      const double rk = (c.al * r[k] - ma1) * c.inv_1pal;
-      r[k] = rk;
-      // Next step's predictors.
-      const double vpk = vk + c.cvel * a1;
-      up[k] = uk + c.dt * vk + c.cu * a1;
-      vp[k] = vpk;
-      const double bk = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * m[k] * vpk);
-      base[k] = bk;
-      finite[0] += 0.0 * uk + 0.0 * vk;
-    }
-  }
+  for (; i < n; ++i)
+    finite[0] += correct_predict_at<kLumped>(i, c, a0, up, vp, base, m, mv, ku, kv, r);
   double sum = 0.0;
   for (int j = 0; j < P; ++j) sum += finite[j];
   return sum;
 }
 
 double correct_predict(const StepPass& p) {
-  return correct_predict_loop(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.ku, p.kv, p.r);
+  return p.lumped ? correct_predict_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.mv, p.ku,
+                                               p.kv, p.r)
+                  : correct_predict_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.mv, p.ku,
+                                                p.kv, p.r);
 }
 
 void predict(const StepPass& p) {
   if (p.lumped) {
     predict_loop<true>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base);
   } else {
-    predict_loop<false>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base);
+    predict_loop<false>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mv, p.r, p.up, p.vp, p.base);
   }
 }
 
@@ -373,8 +435,9 @@ void mode_shapes(int rows, int terms, const double* a, double s1, double c1, dou
 }  // namespace
 
 const Kernels& kernels() {
-  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,   &lane_solve,      &spike_correct,
-                         &predict,           &correct, &correct_predict, &mode_shapes};
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,           &lane_solve,
+                         &spike_correct,     &lane_product,    &predict,
+                         &correct,           &correct_predict, &mode_shapes};
   return k;
 }
 

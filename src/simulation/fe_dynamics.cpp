@@ -61,17 +61,6 @@ double contact_response(const FeContactPoint& c, const Eigen::VectorXd& x) {
   return contact_sum(c, c.dofs, [&](int i) { return x(i); });
 }
 
-// y = A x for stored x and y, through the model-order product of `matrix` (K0 by rows, or a
-// consistent M).
-template <class Matrix>
-void stored_product(const FeDynamics& m, FeData& d, const Matrix& matrix, const double* x,
-                    double* y) {
-  const int n = static_cast<int>(m.storage.size());
-  for (int i = 0; i < n; ++i) d.natural_in(i) = x[m.storage[static_cast<size_t>(i)]];
-  matrix.multiply(d.natural_in.data(), d.natural_out.data());
-  for (int i = 0; i < n; ++i) y[m.storage[static_cast<size_t>(i)]] = d.natural_out(i);
-}
-
 // Dropper correction c_d(u) = f(e) - f(e0) - k (e - e0), e = e0 + u_upper - u_lower, for the
 // state `slack` (f = kc e while slack, k e while taut).
 double dropper_correction(const FeDynamics& m, size_t i, const Eigen::VectorXd& u, bool slack) {
@@ -141,6 +130,7 @@ simd::StepPass step_pass(const FeDynamics& m, FeData& d) {
   sc.vp = d.vp.data();
   sc.base = d.rhs_base.data();
   if (m.lumped) sc.mass = m.mass_diagonal.data();
+  sc.mv = m.lumped ? nullptr : d.mass_vp.data();
   return sc;
 }
 
@@ -209,7 +199,6 @@ FeDynamics make_fe_dynamics(const FeLine& line, const IntegratorConfig& integrat
   const double dt = time_step;
   d.static_displacement = statics.displacement;
   d.stiffness = fe_stiffness_with_droppers(model, statics);
-  d.stiffness_rows = BandedRows(d.stiffness);
   d.mass = fe_mass_with_droppers(model, statics);
   // S0 = M + (1+alpha) gamma dt (aR M + bR K0) + (1+alpha) beta dt^2 K0.
   {
@@ -249,7 +238,9 @@ FeDynamics make_fe_dynamics(const FeLine& line, const IntegratorConfig& integrat
         "the FE iteration matrix is not positive definite (check the dropper "
         "and support stiffnesses)");
   }
-  // The stored order of the state vectors: the solver's.
+  // The stored order of the state vectors: the solver's, in which the products are made too.
+  d.stiffness_product = StoredBandedProduct(d.stiffness, d.solver.full_factor());
+  if (!d.lumped) d.mass_product = StoredBandedProduct(d.mass, d.solver.full_factor());
   const int n = model.num_dofs;
   const int stored_size = d.solver.storage_size();
   d.storage.resize(static_cast<size_t>(n));
@@ -314,7 +305,7 @@ FeData FeDynamics::make_data(int num_points, const std::vector<int>& slots) cons
   d.u = d.v = d.a = d.internal = d.stiffness_up = d.stiffness_vp =
       Eigen::VectorXd::Zero(stored_size);
   d.up = d.vp = d.rhs_base = d.rhs = Eigen::VectorXd::Zero(stored_size);
-  d.natural_in = d.natural_out = Eigen::VectorXd::Zero(n);
+  if (!lumped) d.mass_vp = Eigen::VectorXd::Zero(stored_size);
   d.work = Eigen::VectorXd::Zero(n);
   d.slack = static_slack;
   d.trial_slack = d.slack;
@@ -358,8 +349,9 @@ int FeDynamics::reference_wire(double x) const {
 
 void FeDynamics::predict(FeData& d, long step, std::span<const double> forces) const {
   // Predictors, and rhs_base = alpha r0 - (1+alpha) r(up, vp) - alpha f0 (+ (1+alpha) f1
-  // through the responses), r(up, vp) = K0 (up + bR vp) + aR M vp, with K0 up and K0 vp from
-  // the recursion (exact products at step 0 and every kStiffnessResync steps). The solve then
+  // through the responses), r(up, vp) = K0 (up + bR vp) + aR M vp, with K0 up, K0 vp (and M vp
+  // for a consistent mass) from the recursion (exact products at step 0 and every
+  // kStiffnessResync steps). The solve then
   // writes a1 into a (the acceleration at the start of the step is only needed by the predictor).
   const int n = static_cast<int>(d.u.size());  // stored size
   const double dt = time_step;
@@ -376,13 +368,12 @@ void FeDynamics::predict(FeData& d, long step, std::span<const double> forces) c
         up[i] = u[i] + dt * v[i] + sc.cu * a[i];
         vp[i] = v[i] + sc.cvel * a[i];
       }
-      stored_product(*this, d, stiffness_rows, up, sc.ku);
-      stored_product(*this, d, stiffness_rows, vp, sc.kv);
+      stiffness_product.multiply(up, sc.ku);
+      stiffness_product.multiply(vp, sc.kv);
     }
     if (!lumped) {
       for (int i = 0; i < n; ++i) vp[i] = v[i] + sc.cvel * a[i];
-      stored_product(*this, d, mass, vp, d.rhs.data());
-      sc.mass = d.rhs.data();
+      mass_product.multiply(vp, sc.mv);
     }
     simd::simd_kernels().predict(sc);
     add_damper_predictor(*this, d);
@@ -557,13 +548,13 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
     base[i] -= damper_scale * damper_coefficient[k] * a1[i];
   }
   if (!lumped) {
-    stored_product(*this, d, mass, a1, d.rhs.data());
+    mass_product.multiply(a1, d.rhs.data());
     sc.mass = d.rhs.data();
   }
-  // With a lumped mass the next step's predictors come out of the same pass, except before a
-  // step that makes the K0 products exact again (it needs u, v, a first).
+  // The next step's predictors come out of the same pass, except before a step that makes the
+  // K0 (and M) products exact again (it needs u, v, a first).
   const simd::Kernels& kernels = simd::simd_kernels();
-  const bool fuse = lumped && (step + 1) % kStiffnessResync != 0;
+  const bool fuse = (step + 1) % kStiffnessResync != 0;
   const double finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
   d.predicted = fuse;
   d.state_stored = !fuse;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -79,6 +81,64 @@ TEST(FeBanded, PartitionedSolveMatchesTheMatrixForEveryVariant) {
           // bands from the separator whatever the size (about 8 b rows each way here).
           if (kind == 1 && lanes.lanes() > 1) {
             EXPECT_LE(lanes.spike_rows(), 24 * b) << variant << " b " << b << " n " << n;
+          }
+        }
+      }
+    }
+  }
+}
+
+// The product in the partitioned solver's storage order equals the natural-order product, for
+// every SIMD variant, with the product's bandwidth below, at and above the layout's, and with
+// distances from the diagonal that are empty or rare (left to the list) or dense (the lanes
+// kernel): within 2 (2b + 1) eps sum_j |a_ij x_j| per row (the two sums add the same terms in
+// different orders).
+TEST(FeBanded, StoredProductMatchesTheNaturalProductForEveryVariant) {
+  std::mt19937 generator(11);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (const std::string& variant : available_simd_variants()) {
+    for (int b = 1; b <= 7; ++b) {
+      for (int n : {3, 40 * b + 31, 997, 2000}) {
+        BandedPartitionedLdlt layout;
+        ASSERT_TRUE(layout.factor(mass_dominated_band(n, b, generator), variant));
+        for (int pb : {std::max(1, b - 1), b, b + 2}) {
+          // Distance 1 rare (every 50th row), distance 2 empty, the others dense.
+          BandedMatrix a(n, pb);
+          for (int i = 0; i < n; ++i) {
+            a.add(i, i, uniform(generator));
+            for (int c = std::max(0, i - pb); c < i; ++c) {
+              const int d = i - c;
+              if ((d == 1 && i % 50 != 0) || (d == 2 && pb > 2)) continue;
+              a.add(i, c, uniform(generator));
+            }
+          }
+          const StoredBandedProduct product(a, layout);
+          std::vector<double> x(static_cast<size_t>(n));
+          for (double& v : x) v = uniform(generator);
+          std::vector<double> want(static_cast<size_t>(n));
+          a.multiply(x.data(), want.data());
+          const size_t stored = static_cast<size_t>(layout.storage_size());
+          std::vector<double> xs(stored, 0.0);
+          std::vector<double> ys(stored, 1.0);  // every entry must be written
+          for (int i = 0; i < n; ++i)
+            xs[static_cast<size_t>(layout.storage_index(i))] = x[static_cast<size_t>(i)];
+          product.multiply(xs.data(), ys.data());
+          std::vector<char> is_row(stored, 0);
+          for (int i = 0; i < n; ++i) {
+            const size_t k = static_cast<size_t>(layout.storage_index(i));
+            is_row[k] = 1;
+            double scale = 0.0;
+            for (int c = std::max(0, i - pb); c <= std::min(n - 1, i + pb); ++c)
+              scale += std::abs(a(i, c) * x[static_cast<size_t>(c)]);
+            const double tolerance = 2.0 * (2 * pb + 1) * 2.220446049250313e-16 * scale;
+            ASSERT_NEAR(ys[k], want[static_cast<size_t>(i)], tolerance)
+                << variant << " b " << b << " product bandwidth " << pb << " n " << n << " row "
+                << i;
+          }
+          for (size_t k = 0; k < stored; ++k) {
+            if (!is_row[k]) {
+              ASSERT_EQ(ys[k], 0.0) << variant << " padding entry " << k;
+            }
           }
         }
       }

@@ -86,6 +86,35 @@ class BandedRows {
   std::vector<double> rows_;  ///< n (2b + 1), row i holds A(i, i-b) ... A(i, i+b)
 };
 
+class BandedPartitionedLdlt;
+
+/// y = A x for a symmetric banded A with x and y in the storage order of a
+/// BandedPartitionedLdlt (no reordering, for the FE step's vectors): the entries inside one
+/// interior block by the lanes kernel (all blocks at once, for the distances from the diagonal
+/// at which at least 1/8 of the rows have an entry), the rest (rows and columns of the
+/// separators, rare distances) from a list. The layout's kernels are used; A may have any
+/// bandwidth.
+class StoredBandedProduct {
+ public:
+  StoredBandedProduct() = default;
+  StoredBandedProduct(const BandedMatrix& a, const BandedPartitionedLdlt& layout);
+  /// y = A x, both of length layout.storage_size() (padding zero in x, written zero in y), not
+  /// aliased. Does not allocate.
+  void multiply(const double* x, double* y) const;
+
+ private:
+  int rows_ = 0;   ///< rows per interior block (0: not partitioned, `whole_` is used)
+  int lanes_ = 1;  ///< interior blocks
+  int size_ = 0;   ///< storage size
+  const void* kernels_ = nullptr;
+  BandedRows whole_;
+  std::vector<int> distance_;    ///< distances from the diagonal in the lanes kernel
+  AlignedDoubles lower_, diag_;  ///< compact lane layout (simd/kernels.hpp, lane_product)
+  // The other entries, by storage row: y[row] += value x[column].
+  std::vector<int> rest_row_, rest_column_;
+  std::vector<double> rest_value_;
+};
+
 /// In-place LDL^T of a symmetric positive-definite banded matrix (no pivoting: the FE
 /// iteration matrices M + c1 C + c2 K are positive definite). Solving does not allocate.
 class BandedLdlt {
@@ -131,6 +160,7 @@ class BandedLdlt {
 /// scratch held by the object: one object must not be solved from two threads at once.
 class BandedPartitionedLdlt {
  public:
+  friend class StoredBandedProduct;
   /// Factorise (allocates); returns false if the matrix is not positive definite.
   /// `variant` names the SIMD kernels to use (one of available_simd_variants(); empty: the
   /// default, simd_variant()).

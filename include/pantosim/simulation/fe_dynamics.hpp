@@ -58,6 +58,9 @@ struct FeData {
   // exact again from u, v, a every kStiffnessResync steps, and at step 0 (tests may set the
   // state after preparation).
   Eigen::VectorXd stiffness_up, stiffness_vp;  ///< stored
+  /// Consistent mass only (else empty): M vp at the next step's predictor, by the same recursion
+  /// (vp1 = vp0 + dt a1, so one product M a1 per step) and made exact when K0 up and K0 vp are.
+  Eigen::VectorXd mass_vp;
   /// Stored: the predictors of the next step and the part of its right-hand side that does not
   /// depend on the contact forces; valid while `predicted` (the previous step's corrector pass
   /// computed them).
@@ -73,12 +76,11 @@ struct FeData {
   std::vector<FeContactPoint> contact;  ///< per contact point, at the current time
 
   // ---- scratch of one step ----
-  Eigen::VectorXd rhs;                      ///< stored step buffer
-  Eigen::VectorXd work;                     ///< model order, zero between uses (local solves)
-  Eigen::VectorXd natural_in, natural_out;  ///< model order, scratch of products with K0 and M
-  std::vector<unsigned char> trial_slack;   ///< dropper states assumed for the step being solved
-  std::vector<double> update_coefficient;   ///< per dropper, its term in the solver
-  std::vector<Eigen::VectorXd> response;    ///< per contact point, S^{-1} n_c (local, model order)
+  Eigen::VectorXd rhs;                     ///< stored step buffer
+  Eigen::VectorXd work;                    ///< model order, zero between uses (local solves)
+  std::vector<unsigned char> trial_slack;  ///< dropper states assumed for the step being solved
+  std::vector<double> update_coefficient;  ///< per dropper, its term in the solver
+  std::vector<Eigen::VectorXd> response;   ///< per contact point, S^{-1} n_c (local, model order)
   std::vector<int> response_first, response_last;  ///< its written range
   std::vector<FeContactPoint> next_contact;        ///< per contact point, at the end of the step
 };
@@ -86,18 +88,19 @@ struct FeData {
 /// The constants of one FE run. Holds a pointer to the line it was made from, which must
 /// outlive it.
 struct FeDynamics {
-  const FeLine* line = nullptr;     ///< mesh and statics
-  double alpha = 0.0;               ///< HHT alpha (0 = average acceleration)
-  double beta = 0.25;               ///< Newmark beta = (1 - alpha)^2 / 4
-  double gamma = 0.5;               ///< Newmark gamma = 1/2 - alpha
-  double rayleigh_mass = 0.0;       ///< 1/s
-  double rayleigh_stiffness = 0.0;  ///< s
-  int max_iterations = 30;          ///< dropper-state passes and contact iterations per step
-  bool lumped = true;               ///< diagonal mass matrix
-  double time_step = 0.0;           ///< s
-  BandedMatrix stiffness;           ///< K0, every dropper taut
-  BandedRows stiffness_rows;        ///< K0 by full rows, for the product each step
-  BandedMatrix mass;                ///< M, with dropper masses
+  const FeLine* line = nullptr;           ///< mesh and statics
+  double alpha = 0.0;                     ///< HHT alpha (0 = average acceleration)
+  double beta = 0.25;                     ///< Newmark beta = (1 - alpha)^2 / 4
+  double gamma = 0.5;                     ///< Newmark gamma = 1/2 - alpha
+  double rayleigh_mass = 0.0;             ///< 1/s
+  double rayleigh_stiffness = 0.0;        ///< s
+  int max_iterations = 30;                ///< dropper-state passes and contact iterations per step
+  bool lumped = true;                     ///< diagonal mass matrix
+  double time_step = 0.0;                 ///< s
+  BandedMatrix stiffness;                 ///< K0, every dropper taut
+  StoredBandedProduct stiffness_product;  ///< K0 x for stored x (the exact K0 up, K0 vp)
+  BandedMatrix mass;                      ///< M, with dropper masses
+  StoredBandedProduct mass_product;       ///< M x for stored x (consistent mass only)
   BandedMatrix iteration_base;    ///< S0 = M + (1+alpha)(gamma dt C + beta dt^2 K0), C with dampers
   BandedUpdatedSolver solver;     ///< S0 factorised, no updates (each run data copies it)
   std::vector<int> storage;       ///< model DOF -> index in the stored vectors
