@@ -150,6 +150,29 @@ void BM_FeBandSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_FeBandSolve)->Arg(-1)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
+// One product with the consistent mass matrix of the 10-span 2015 benchmark in the solver's
+// storage order, as each consistent-mass step makes it (StoredBandedProduct), alone with its
+// data in cache.
+void BM_FeMassProduct(benchmark::State& state) {
+  const std::filesystem::path root(PANTOSIM_SOURCE_DIR);
+  const Case c = read_case(root / "cases/standards/benchmark-2015-320.toml",
+                           {{"catenary.fe.mass_matrix", "\"consistent\""}});
+  const CatenaryLine line = build_line(c.catenary);
+  const RunModel run = prepare_run(line, c.pantographs, c.run);
+  const FeDynamics& fe = std::get<FeDynamics>(run.dynamics);
+  const int n = fe.solver.storage_size();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < fe.line->model.num_dofs; ++i) x(fe.stored(i)) = 1.0 + 1e-3 * i;
+  for (auto _ : state) {
+    fe.mass_product.multiply(x.data(), y.data());
+    benchmark::DoNotOptimize(y.data());
+  }
+  state.counters["dofs"] = fe.line->model.num_dofs;
+  state.SetLabel(simd_variant());
+}
+BENCHMARK(BM_FeMassProduct)->Unit(benchmark::kMicrosecond);
+
 void BM_FeBenchmark2015Run(benchmark::State& state) {
   const Case c = benchmark_case(10);
   double simulated = 0.0;
