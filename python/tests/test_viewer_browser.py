@@ -177,6 +177,15 @@ def test_a_run_loads_and_its_slider_moves_the_pantographs(driver, folders) -> No
         assert c["filtered"] == rows[c["pantograph"]]
     wires = driver.execute_script("return window.pantosimView.wireCharts()")
     assert [w["wire"] for w in wires] == ["messenger", "contact"]
+    # The header names the case by its file name; the full path is only the tooltip.
+    from selenium.webdriver.common.by import By
+
+    case_path = json.loads((folders["run"] / "summary.json").read_text(encoding="utf-8"))["case"]
+    line = driver.find_element(By.CSS_SELECTOR, "header p.sub")
+    assert Path(case_path).name in line.text
+    if Path(case_path).is_absolute():
+        assert str(Path(case_path).parent) not in line.text
+    assert line.get_attribute("title") == case_path
 
 
 def test_play_advances_the_animation(driver, folders) -> None:

@@ -262,12 +262,15 @@
   // ---- page skeleton ----------------------------------------------------------------------
   const app = document.getElementById("app");
   const header = el("header", null, el("h1", { text: "pantosim view" }));
+  // The header names a case by its file name; the path it was run from (this machine's own) is
+  // the tooltip.
+  const fileName = (path) => String(path || "").split(/[\\/]/).pop();
   for (const run of runs) {
     const speed = run.run && run.run.speed_kmh != null ? `, ${run.run.speed_kmh} km/h` : "";
-    header.append(el("p", { class: "sub", text: `${run.label}: ${run.case}${speed}; ${run.catenary.name || ""} (${fmt(run.catenary.length_m, 1)} m, ${run.catenary.num_spans} spans)` }));
+    header.append(el("p", { class: "sub", title: run.case, text: `${run.label}: ${fileName(run.case)}${speed}; ${run.catenary.name || ""} (${fmt(run.catenary.length_m, 1)} m, ${run.catenary.num_spans} spans)` }));
   }
   for (const sw of sweeps) {
-    header.append(el("p", { class: "sub", text: `${sw.label}: sweep of ${sw.case} over ${sw.keys.join(", ")} (${sw.points.length} points)` }));
+    header.append(el("p", { class: "sub", title: sw.case, text: `${sw.label}: sweep of ${fileName(sw.case)} over ${sw.keys.join(", ")} (${sw.points.length} points)` }));
   }
   app.append(header);
   const allNotes = [];
