@@ -152,6 +152,76 @@ CatenaryLine with_dampers(const CatenarySpec& spec, const std::vector<double>& p
   return line;
 }
 
+// A pulse at rest at x = 50 m with its acceleration a = -M^{-1} K0 u for either mass matrix.
+void set_pulse_at_rest(const RunModel& run, RunData& data) {
+  const FeDynamics& fe = fe_of(run);
+  set_pulse(run, data, 50.0, 2.0, 0.02);
+  FeData& d = fe_of(data);
+  const Eigen::VectorXd u = fe.natural(d.u);
+  Eigen::VectorXd a(u.size());
+  fe.stiffness.multiply(u.data(), a.data());
+  BandedLdlt mass_factor;
+  ASSERT_TRUE(mass_factor.factor(fe.mass));
+  mass_factor.solve(a.data());
+  fe.set_natural(d.a, -a);
+}
+
+// Rayleigh damping C = aR M + bR K0 under average acceleration: each step's change of energy is
+// exactly -dt v_mid^T C v_mid (v_mid the mean of the step's end velocities), for both mass
+// matrices; with a consistent mass this checks the recursion that carries M vp between the
+// exact products (5 of them in the 1500 steps).
+TEST(FeDynamics, RayleighDampingDissipatesExactlyItsPowerUnderAverageAcceleration) {
+  for (const char* mass : {"lumped", "consistent"}) {
+    CatenarySpec c = test::thesis_baseline();
+    c.method = "fe";
+    c.spans.count = 2;
+    c.fe.gravity = 0.0;
+    c.fe.element_length = 0.5;
+    c.fe.mass_matrix = mass;
+    const double a_r = 0.5;   // 1/s
+    const double b_r = 2e-4;  // s
+    c.fe.rayleigh_mass = a_r;
+    c.fe.rayleigh_stiffness = b_r;
+    const CatenaryLine line = build_line(c);
+    const double dt = 1e-3;
+    const RunModel run = free_run(line, dt, 150.0);
+    const FeDynamics& fe = fe_of(run);
+    ASSERT_EQ(fe.rayleigh_mass, a_r);
+    ASSERT_EQ(fe.rayleigh_stiffness, b_r);
+    RunData data = make_run_data(run);
+    set_pulse_at_rest(run, data);
+    const double e_start = wire_energy(run, data);
+    ASSERT_GT(e_start, 0.0);
+    const int n = line.fe()->model.num_dofs;
+    Eigen::VectorXd mv(n), kv(n);
+    double worst = 0.0;
+    double imbalance = 0.0;
+    double dissipated = 0.0;
+    for (int k = 0; k < 1500; ++k) {
+      fe.sync_state(fe_of(data));
+      const Eigen::VectorXd v0 = fe.natural(fe_of(data).v);
+      const double e0 = wire_energy(run, data);
+      step(run, data);
+      fe.sync_state(fe_of(data));
+      const Eigen::VectorXd v_mid = 0.5 * (v0 + fe.natural(fe_of(data).v));
+      fe.mass.multiply(v_mid.data(), mv.data());
+      fe.stiffness.multiply(v_mid.data(), kv.data());
+      const double power = a_r * v_mid.dot(mv) + b_r * v_mid.dot(kv);
+      const double change = wire_energy(run, data) - e0;
+      worst = std::max(worst, std::abs(change + dt * power));
+      imbalance += change + dt * power;
+      dissipated += dt * power;
+    }
+    EXPECT_LT(worst, 1e-11 * e_start) << mass;
+    EXPECT_LT(std::abs(imbalance), 1e-10 * e_start) << mass;
+    EXPECT_GT(dissipated, 0.3 * e_start) << mass << ": the damping hardly acts";
+    std::printf(
+        "%s: Rayleigh damping dissipated %.4f of the energy; worst step imbalance %.2e, "
+        "sum %.2e\n",
+        mass, dissipated / e_start, worst / e_start, imbalance / e_start);
+  }
+}
+
 TEST(FeDynamics, DampersDissipateExactlyTheirPowerUnderAverageAcceleration) {
   for (const char* mass : {"lumped", "consistent"}) {
     CatenarySpec c = test::thesis_baseline();
@@ -170,18 +240,7 @@ TEST(FeDynamics, DampersDissipateExactlyTheirPowerUnderAverageAcceleration) {
     const RunModel run = free_run(line, dt, 150.0);
     const FeDynamics& fe = fe_of(run);
     RunData data = make_run_data(run);
-    // A pulse at rest with its consistent acceleration a = -M^{-1} K0 u.
-    set_pulse(run, data, 50.0, 2.0, 0.02);
-    {
-      FeData& d = fe_of(data);
-      const Eigen::VectorXd u = fe.natural(d.u);
-      Eigen::VectorXd a(model.num_dofs);
-      fe.stiffness.multiply(u.data(), a.data());
-      BandedLdlt mass_factor;
-      ASSERT_TRUE(mass_factor.factor(fe.mass));
-      mass_factor.solve(a.data());
-      fe.set_natural(d.a, -a);
-    }
+    set_pulse_at_rest(run, data);
     const double e_start = wire_energy(run, data);
     ASSERT_GT(e_start, 0.0);
     double worst = 0.0;
