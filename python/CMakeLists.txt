@@ -31,6 +31,13 @@ set(PANTOSIM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/pantosim)
 set(PANTOSIM_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL
     "interpreter of the pantosim Python package (empty: not built)")
 
+# pybind11 builds the module with -flto in optimised builds unless CMAKE_INTERPROCEDURAL_OPTIMIZATION
+# is set. Its link then compiles the whole binding code in one serial step (57 LTRANS jobs,
+# 1.6 min of the release build's, more under the sanitizers), for no gain: the bindings are
+# thin and the physics is in libpantosim, which is not built for LTO. So it is off here.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
 pybind11_add_module(_pantosim MODULE
   src/module.cpp
   src/spec_binding.cpp
