@@ -166,109 +166,106 @@ void set_pulse_at_rest(const RunModel& run, RunData& data) {
   fe.set_natural(d.a, -a);
 }
 
+// The two-span thesis line in FE, 0.5 m elements, no gravity, with the given mass matrix.
+CatenarySpec pulse_line_spec(const char* mass) {
+  CatenarySpec c = test::thesis_baseline();
+  c.method = "fe";
+  c.spans.count = 2;
+  c.fe.gravity = 0.0;
+  c.fe.element_length = 0.5;
+  c.fe.mass_matrix = mass;
+  return c;
+}
+
+struct EnergyBalance {
+  double start = 0.0;       ///< the wire energy of the pulse at rest
+  double worst = 0.0;       ///< max over the steps of |change of energy + dt power|
+  double imbalance = 0.0;   ///< its sum, signed
+  double dissipated = 0.0;  ///< sum of dt power
+};
+
+// `steps` steps of a free run (free_run: Newmark average acceleration) from the pulse at rest,
+// with each step's energy change set against dt power(v0, v1), v0 and v1 the step's end
+// velocities in model order.
+template <class Power>
+EnergyBalance energy_balance(const RunModel& run, int steps, Power power) {
+  const FeDynamics& fe = fe_of(run);
+  const double dt = fe.time_step;
+  RunData data = make_run_data(run);
+  set_pulse_at_rest(run, data);
+  EnergyBalance b;
+  b.start = wire_energy(run, data);
+  for (int k = 0; k < steps; ++k) {
+    fe.sync_state(fe_of(data));
+    const Eigen::VectorXd v0 = fe.natural(fe_of(data).v);
+    const double e0 = wire_energy(run, data);
+    step(run, data);
+    fe.sync_state(fe_of(data));
+    const double p = power(v0, fe.natural(fe_of(data).v));
+    const double change = wire_energy(run, data) - e0;
+    b.worst = std::max(b.worst, std::abs(change + dt * p));
+    b.imbalance += change + dt * p;
+    b.dissipated += dt * p;
+  }
+  return b;
+}
+
+// Round-off of the energies themselves is about 1e-16 of the energy per step.
+void expect_balanced(const EnergyBalance& b, const char* mass, const char* what) {
+  ASSERT_GT(b.start, 0.0) << mass;
+  EXPECT_LT(b.worst, 1e-11 * b.start) << mass;
+  EXPECT_LT(std::abs(b.imbalance), 1e-10 * b.start) << mass;
+  EXPECT_GT(b.dissipated, 0.3 * b.start) << mass << ": the " << what << " hardly act";
+  std::printf("%s, %s: dissipated %.4f of the energy; worst step imbalance %.2e, sum %.2e\n", mass,
+              what, b.dissipated / b.start, b.worst / b.start, b.imbalance / b.start);
+}
+
 // Rayleigh damping C = aR M + bR K0 under average acceleration: each step's change of energy is
-// exactly -dt v_mid^T C v_mid (v_mid the mean of the step's end velocities), for both mass
-// matrices; with a consistent mass this checks the recursion that carries M vp between the
-// exact products (5 of them in the 1500 steps).
+// exactly -dt v_mid^T C v_mid (v_mid the mean of the step's end velocities; see with_dampers),
+// for both mass matrices; with a consistent mass this checks the recursion that carries M vp
+// between the exact products (5 of them in the 1500 steps).
 TEST(FeDynamics, RayleighDampingDissipatesExactlyItsPowerUnderAverageAcceleration) {
   for (const char* mass : {"lumped", "consistent"}) {
-    CatenarySpec c = test::thesis_baseline();
-    c.method = "fe";
-    c.spans.count = 2;
-    c.fe.gravity = 0.0;
-    c.fe.element_length = 0.5;
-    c.fe.mass_matrix = mass;
+    CatenarySpec c = pulse_line_spec(mass);
     const double a_r = 0.5;   // 1/s
     const double b_r = 2e-4;  // s
     c.fe.rayleigh_mass = a_r;
     c.fe.rayleigh_stiffness = b_r;
     const CatenaryLine line = build_line(c);
-    const double dt = 1e-3;
-    const RunModel run = free_run(line, dt, 150.0);
+    const FeModel& model = line.fe()->model;
+    const RunModel run = free_run(line, 1e-3, 150.0);
     const FeDynamics& fe = fe_of(run);
     ASSERT_EQ(fe.rayleigh_mass, a_r);
     ASSERT_EQ(fe.rayleigh_stiffness, b_r);
-    RunData data = make_run_data(run);
-    set_pulse_at_rest(run, data);
-    const double e_start = wire_energy(run, data);
-    ASSERT_GT(e_start, 0.0);
-    const int n = line.fe()->model.num_dofs;
-    Eigen::VectorXd mv(n), kv(n);
-    double worst = 0.0;
-    double imbalance = 0.0;
-    double dissipated = 0.0;
-    for (int k = 0; k < 1500; ++k) {
-      fe.sync_state(fe_of(data));
-      const Eigen::VectorXd v0 = fe.natural(fe_of(data).v);
-      const double e0 = wire_energy(run, data);
-      step(run, data);
-      fe.sync_state(fe_of(data));
-      const Eigen::VectorXd v_mid = 0.5 * (v0 + fe.natural(fe_of(data).v));
+    Eigen::VectorXd mv(model.num_dofs), kv(model.num_dofs);
+    const auto power = [&](const Eigen::VectorXd& v0, const Eigen::VectorXd& v1) {
+      const Eigen::VectorXd v_mid = 0.5 * (v0 + v1);
       fe.mass.multiply(v_mid.data(), mv.data());
       fe.stiffness.multiply(v_mid.data(), kv.data());
-      const double power = a_r * v_mid.dot(mv) + b_r * v_mid.dot(kv);
-      const double change = wire_energy(run, data) - e0;
-      worst = std::max(worst, std::abs(change + dt * power));
-      imbalance += change + dt * power;
-      dissipated += dt * power;
-    }
-    EXPECT_LT(worst, 1e-11 * e_start) << mass;
-    EXPECT_LT(std::abs(imbalance), 1e-10 * e_start) << mass;
-    EXPECT_GT(dissipated, 0.3 * e_start) << mass << ": the damping hardly acts";
-    std::printf(
-        "%s: Rayleigh damping dissipated %.4f of the energy; worst step imbalance %.2e, "
-        "sum %.2e\n",
-        mass, dissipated / e_start, worst / e_start, imbalance / e_start);
+      return a_r * v_mid.dot(mv) + b_r * v_mid.dot(kv);
+    };
+    expect_balanced(energy_balance(run, 1500, power), mass, "Rayleigh terms");
   }
 }
 
 TEST(FeDynamics, DampersDissipateExactlyTheirPowerUnderAverageAcceleration) {
   for (const char* mass : {"lumped", "consistent"}) {
-    CatenarySpec c = test::thesis_baseline();
-    c.method = "fe";
-    c.spans.count = 2;
-    c.fe.gravity = 0.0;
-    c.fe.element_length = 0.5;
-    c.fe.mass_matrix = mass;
     // Dampers on both wires near each end and at mid-line, of the contact wire's impedance
     // sqrt(T rho).
     const double impedance = std::sqrt(28000.0 * 2.378);
-    const CatenaryLine line = with_dampers(c, {1.0, 76.2, 150.0}, impedance);
+    const CatenaryLine line = with_dampers(pulse_line_spec(mass), {1.0, 76.2, 150.0}, impedance);
     const FeModel& model = line.fe()->model;
     ASSERT_EQ(model.dampers.size(), 6u);
-    const double dt = 1e-3;
-    const RunModel run = free_run(line, dt, 150.0);
-    const FeDynamics& fe = fe_of(run);
-    RunData data = make_run_data(run);
-    set_pulse_at_rest(run, data);
-    const double e_start = wire_energy(run, data);
-    ASSERT_GT(e_start, 0.0);
-    double worst = 0.0;
-    double imbalance = 0.0;
-    double dissipated = 0.0;
-    for (int k = 0; k < 1500; ++k) {  // 1.5 s: several passages of the pulse, 5 K0 resyncs
-      fe.sync_state(fe_of(data));
-      const Eigen::VectorXd v0 = fe.natural(fe_of(data).v);
-      const double e0 = wire_energy(run, data);
-      step(run, data);
-      fe.sync_state(fe_of(data));
-      const Eigen::VectorXd v1 = fe.natural(fe_of(data).v);
-      double power = 0.0;
+    const auto power = [&](const Eigen::VectorXd& v0, const Eigen::VectorXd& v1) {
+      double p = 0.0;
       for (const FeDamper& damper : model.dampers) {
         const double v_mid = 0.5 * (v0(damper.dof) + v1(damper.dof));
-        power += damper.coefficient * v_mid * v_mid;
+        p += damper.coefficient * v_mid * v_mid;
       }
-      const double change = wire_energy(run, data) - e0;
-      worst = std::max(worst, std::abs(change + dt * power));
-      imbalance += change + dt * power;
-      dissipated += dt * power;
-    }
-    // Round-off of the energies themselves is about 1e-16 e_start per step.
-    EXPECT_LT(worst, 1e-11 * e_start) << mass;
-    EXPECT_LT(std::abs(imbalance), 1e-10 * e_start) << mass;
-    EXPECT_GT(dissipated, 0.3 * e_start) << mass << ": the dampers hardly act";
-    std::printf("%s: dissipated %.4f of the energy; worst step imbalance %.2e, sum %.2e\n", mass,
-                dissipated / e_start, worst / e_start, imbalance / e_start);
+      return p;
+    };
+    // 1.5 s: several passages of the pulse, 5 K0 resyncs.
+    expect_balanced(energy_balance(free_run(line, 1e-3, 150.0), 1500, power), mass, "dampers");
   }
 }
 
