@@ -7,6 +7,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(PANTOSIM_FUZZ_SANITIZERS address,undefined)
+# The libFuzzer convention for "this build is fuzzed": it lowers the library's size caps
+# (catenary_spec.hpp) so that the largest line an input can ask for is checked within the
+# fuzzer's 5 s timeout under the sanitizers. PUBLIC: the targets see the same caps.
+target_compile_definitions(pantosim PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 # Every library object gets coverage counters and the sanitizers; UB aborts (a crash to report).
 target_compile_options(pantosim PRIVATE -fsanitize=fuzzer-no-link,${PANTOSIM_FUZZ_SANITIZERS}
                        -fno-sanitize-recover=all -fno-omit-frame-pointer -g)

@@ -14,8 +14,16 @@ target_compile_definitions(pantosim_tests PRIVATE
 gtest_discover_tests(pantosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The FE tests and the standards regression again with the baseline SIMD kernels, so that every
 # kernel variant the build machine runs is checked (the default run uses the widest).
+# Under the sanitizers the FE and modal unit tests suffice for the kernels' memory checks; the
+# standards regression again would add about 2 min of CPU there (it runs with baseline kernels in
+# the release pass).
+if(PANTOSIM_SANITIZE)
+  set(baseline_kernel_tests Fe*:ModalDynamics.*)
+else()
+  set(baseline_kernel_tests Fe*:StandardsRegression.*:ModalDynamics.*)
+endif()
 add_test(NAME fe_tests_baseline_kernels
-         COMMAND pantosim_tests --gtest_filter=Fe*:StandardsRegression.*:ModalDynamics.*)
+         COMMAND pantosim_tests --gtest_filter=${baseline_kernel_tests})
 set_tests_properties(fe_tests_baseline_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=baseline TIMEOUT 900)
 # The modal kernel with AVX2 too where the default is AVX-512 (a no-op repeat elsewhere).
 add_test(NAME modal_tests_avx2_kernels COMMAND pantosim_tests --gtest_filter=ModalDynamics.*)

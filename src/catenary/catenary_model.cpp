@@ -39,12 +39,17 @@ std::vector<double> build_span_boundaries_impl(const SpanSpec& spans) {
   }
   std::vector<double> lengths;
   if (by_count) {
-    if (spans.count < 1 || spans.count > 10000) {
-      fail("catenary.spans.count", std::to_string(spans.count), "must be an integer in 1..10000");
+    if (spans.count < 1 || spans.count > kMaxSpans) {
+      fail("catenary.spans.count", std::to_string(spans.count),
+           fmt::format("must be an integer in 1..{}", kMaxSpans));
     }
     require_positive("catenary.spans.length_m", spans.length);
     lengths.assign(static_cast<size_t>(spans.count), spans.length);
   } else {
+    if (spans.lengths.size() > static_cast<size_t>(kMaxSpans)) {
+      fail("catenary.spans.lengths_m", fmt::format("[{} lengths]", spans.lengths.size()),
+           fmt::format("must hold at most {} spans", kMaxSpans));
+    }
     for (size_t i = 0; i < spans.lengths.size(); ++i) {
       require_positive(fmt::format("catenary.spans.lengths_m[{}]", i), spans.lengths[i]);
     }
@@ -178,10 +183,20 @@ RandomProfile random_profile(const IrregularitySpec& spec, double length, const 
          fmt::format("must be a finite number > min_wavelength_m ({} m)",
                      format_value(spec.min_wavelength)));
   }
+  // The harmonics j = L / wavelength in the band; counted in double first (a tiny wavelength
+  // on a long line gives more than an int holds).
+  const double last_j = std::floor(length / spec.min_wavelength + 1e-9);
+  if (last_j > static_cast<double>(kMaxProfileHarmonics)) {
+    fail(key + ".min_wavelength_m", format_value(spec.min_wavelength),
+         fmt::format("too short for this {} m line: it gives harmonics up to L / {} = {}, at most "
+                     "{}",
+                     format_value(length), format_value(spec.min_wavelength), format_value(last_j),
+                     kMaxProfileHarmonics));
+  }
   RandomProfile p;
   p.length = length;
   const int first = static_cast<int>(std::ceil(length / spec.max_wavelength - 1e-9));
-  const int last = static_cast<int>(std::floor(length / spec.min_wavelength + 1e-9));
+  const int last = static_cast<int>(last_j);
   std::mt19937_64 rng(static_cast<std::uint64_t>(static_cast<std::int64_t>(spec.seed)));
   for (int j = std::max(first, 1); j <= last; ++j) {
     p.harmonics.push_back(j);
@@ -236,6 +251,16 @@ std::vector<double> place_points(const Placement& placement,
                      ways));
   }
   const double length = span_boundaries.back();
+  const size_t spans = span_boundaries.size() - 1;
+  const size_t count = placement.span_boundaries ? spans - 1
+                       : placement.per_span > 0
+                           ? static_cast<size_t>(placement.per_span) * spans
+                           : placement.span_offsets.size() * spans + placement.positions.size();
+  if (count > static_cast<size_t>(kMaxPointElements)) {
+    fail(key, "",
+         fmt::format("places {} points; at most {} point elements fit on a line", count,
+                     kMaxPointElements));
+  }
   std::vector<double> points;
   if (placement.span_boundaries) {
     // Interior boundaries only: the ends are pinned already.
@@ -439,6 +464,14 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
       if (on_wire(wire, x, key, m.placement)) model.point_masses.push_back({wire, x, m.mass});
     }
   }
+  const size_t num_points =
+      model.supports.size() + model.droppers.size() + model.point_masses.size();
+  if (num_points > static_cast<size_t>(kMaxPointElements)) {
+    fail("catenary", "",
+         fmt::format("places {} supports, droppers and point masses; at most {} point elements "
+                     "fit on a line",
+                     num_points, kMaxPointElements));
+  }
 
   // Ends tied to other wires (stitch wires): FE only (refused above for the modal method).
   for (size_t i = 0; i < spec.wires.size(); ++i) {
@@ -547,9 +580,14 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
       // amplitude at most).
       const double h = std::min(r.min_wavelength / 64.0, 0.05);
       const long n = static_cast<long>(std::ceil(model.length / h)) + 1;
-      if (n > 8'000'000) {
-        fail(key + ".min_wavelength_m", format_value(r.min_wavelength),
-             "too short for this line: the profile would need more than 8e6 samples");
+      const double terms = static_cast<double>(n) * static_cast<double>(p.harmonics.size());
+      if (n > kMaxProfileSamples || terms > kMaxProfileTerms) {
+        fail(
+            key + ".min_wavelength_m", format_value(r.min_wavelength),
+            fmt::format("too short for this line: the profile would need {} samples of {} "
+                        "harmonics (at most {} samples and {} terms); raise it, or give a "
+                        "measured profile",
+                        n, p.harmonics.size(), kMaxProfileSamples, format_value(kMaxProfileTerms)));
       }
       PiecewiseLinear table;
       table.x.resize(static_cast<size_t>(n));

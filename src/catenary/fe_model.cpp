@@ -217,18 +217,29 @@ FeModel build_fe_model(const CatenarySpec& input) {
     if (points.empty() || x - points.back() > kSnap) points.push_back(x);
   }
   // Stations: each interval cut into equal elements no longer than element_length.
+  // Counted before any is stored, so that an oversized mesh is refused before it is made.
   const double hmax = model.fe.element_length;
+  const auto elements_between = [hmax](double a, double b) {
+    return std::max(1.0, std::ceil((b - a) / hmax - 1e-9));
+  };
+  double num_stations = 1.0;
+  for (size_t k = 0; k + 1 < points.size(); ++k) {
+    num_stations += elements_between(points[k], points[k + 1]);
+  }
+  if (num_stations * W > static_cast<double>(kMaxFeNodes)) {
+    throw InputError("catenary.fe.element_length_m", format_value(hmax),
+                     fmt::format("gives {} stations along the line for {} wire{}; at most {} "
+                                 "nodes (stations x wires): use longer elements or a shorter line",
+                                 format_value(num_stations), W, W == 1 ? "" : "s", kMaxFeNodes));
+  }
   std::vector<double> stations{points.front()};
+  stations.reserve(static_cast<size_t>(num_stations));
   for (size_t k = 0; k + 1 < points.size(); ++k) {
     const double a = points[k];
     const double b = points[k + 1];
-    const int count = std::max(1, static_cast<int>(std::ceil((b - a) / hmax - 1e-9)));
+    const int count = static_cast<int>(elements_between(a, b));
     for (int e = 1; e < count; ++e) stations.push_back(a + (b - a) * e / count);
     stations.push_back(b);
-  }
-  if (stations.size() > 4'000'000) {
-    throw InputError("catenary.fe.element_length_m", format_value(hmax),
-                     fmt::format("gives {} nodes per wire; at most 4e6", stations.size()));
   }
   const auto station_of = [&](double x) {
     const auto it = std::lower_bound(stations.begin(), stations.end(), x - kSnap);

@@ -55,26 +55,41 @@ FourierLagrangeMatrices assemble_fourier_lagrange(const CatenaryModel& model, in
     }
   }
 
-  // Point elements: a spring of stiffness k stretched by d = s_a . a_a - s_b . a_b adds
-  // k (g g^T) with g the sine vector of wire a minus that of wire b (A.41, A.43); a point
-  // mass adds m (s s^T) to the kinetic energy.
+  // Point elements (A.41, A.43): a spring of stiffness k stretched by d = g . a, g the sine
+  // vector of wire a minus that of wire b, adds k g g^T to the stiffness; a point mass m adds
+  // m s s^T to the mass, s the sine vector of its wire. Summed as G G^T with columns sqrt(k) g
+  // (k, m > 0: build_catenary checks them), kBlock elements at a time: one matrix product per
+  // block instead of one rank-1 update per element. Lower triangles, mirrored at the end.
+  constexpr int kBlock = 128;
+  Eigen::MatrixXd G(n, kBlock);
   std::vector<double> s(static_cast<size_t>(M));
-  Eigen::VectorXd g(n);
-  auto add_spring = [&](const PointSpring& spring) {
-    sine_terms_at(spring.position, L, M, s.data());
+  int filled = 0;
+  const auto flush = [&](Eigen::MatrixXd& target) {
+    if (filled > 0) target.selfadjointView<Eigen::Lower>().rankUpdate(G.leftCols(filled));
+    filled = 0;
+  };
+  const auto add = [&](Eigen::MatrixXd& target, int wire_a, int wire_b, double x, double weight) {
+    sine_terms_at(x, L, M, s.data());
+    const double root = std::sqrt(weight);
+    auto g = G.col(filled);
     g.setZero();
     for (int m = 0; m < M; ++m) {
-      g(spring.wire_a * M + m) += s[static_cast<size_t>(m)];
-      if (spring.wire_b >= 0) g(spring.wire_b * M + m) -= s[static_cast<size_t>(m)];
+      g(wire_a * M + m) += root * s[static_cast<size_t>(m)];
+      if (wire_b >= 0) g(wire_b * M + m) -= root * s[static_cast<size_t>(m)];
     }
-    out.stiffness.noalias() += spring.stiffness * g * g.transpose();
+    if (++filled == kBlock) flush(target);
   };
-  for (const PointSpring& spring : model.supports) add_spring(spring);
-  for (const PointSpring& spring : model.droppers) add_spring(spring);
-  for (const PointMass& mass : model.point_masses) {
-    sine_terms_at(mass.position, L, M, s.data());
-    const Eigen::Map<const Eigen::VectorXd> sv(s.data(), M);
-    out.mass.block(mass.wire * M, mass.wire * M, M, M).noalias() += mass.mass * sv * sv.transpose();
+  for (const PointSpring& p : model.supports)
+    add(out.stiffness, p.wire_a, p.wire_b, p.position, p.stiffness);
+  for (const PointSpring& p : model.droppers)
+    add(out.stiffness, p.wire_a, p.wire_b, p.position, p.stiffness);
+  flush(out.stiffness);
+  for (const PointMass& p : model.point_masses) add(out.mass, p.wire, -1, p.position, p.mass);
+  flush(out.mass);
+  for (Eigen::MatrixXd* target : {&out.stiffness, &out.mass}) {
+    for (int j = 1; j < n; ++j) {
+      for (int i = 0; i < j; ++i) (*target)(i, j) = (*target)(j, i);
+    }
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pantosim/catenary/catenary_model.hpp"
+#include "pantosim/catenary/fe_model.hpp"
 #include "pantosim/error.hpp"
 #include "support/thesis_specs.hpp"
 
@@ -118,6 +119,60 @@ TEST(BuildCatenary, SpansAndDiscretisationAreChecked) {
   spec = test::thesis_baseline();
   spec.contact_wire = "trolley";
   EXPECT_EQ(error_key(spec), "catenary.contact_wire");
+}
+
+// The size caps (catenary_spec.hpp) refuse an oversized line by the key that makes it large,
+// counted before anything of that size is made: each case below would otherwise take gigabytes
+// or hours.
+TEST(BuildCatenary, OversizedLinesAreRefusedByTheKeyThatMakesThemLarge) {
+  CatenarySpec spec = test::thesis_baseline();
+  spec.spans.count = kMaxSpans + 1;
+  EXPECT_EQ(error_key(spec), "catenary.spans.count");
+  spec = test::thesis_baseline();
+  spec.spans = {};
+  spec.spans.lengths.assign(static_cast<size_t>(kMaxSpans) + 1, 50.0);
+  EXPECT_EQ(error_key(spec), "catenary.spans.lengths_m");
+
+  // One family placing more than the cap (1000 per span on 10000 spans), then three families
+  // within it one by one but over it together.
+  spec = test::thesis_baseline();
+  spec.spans.count = kMaxSpans;
+  spec.droppers[0].placement.per_span = 1000;
+  EXPECT_EQ(error_key(spec), "catenary.droppers[0]");
+  spec.droppers[0].placement.per_span = static_cast<int>(kMaxPointElements / kMaxSpans);
+  PointMassSpec clamps{"contact", 0.2, {}};
+  clamps.placement.per_span = 1;
+  spec.point_masses = {clamps};
+  EXPECT_EQ(error_key(spec), "catenary");
+
+  // A random irregularity: a wavelength giving more harmonics than an int holds, and one whose
+  // table would sum 3e10 sine terms (22860 harmonics at 1.5e6 samples on 2286 m).
+  spec = test::thesis_baseline();
+  IrregularitySpec rough;
+  rough.rms = 1e-3;
+  rough.min_wavelength = 1e-9;
+  spec.irregularities = {rough};
+  EXPECT_EQ(error_key(spec), "catenary.irregularities[0].min_wavelength_m");
+  spec.irregularities[0].min_wavelength = 0.1;
+  spec.spans.count = 30;
+  EXPECT_EQ(error_key(spec), "catenary.irregularities[0].min_wavelength_m");
+  spec.spans.count = 3;  // 228.6 m at 1 m: 224 harmonics at 14631 samples, within the caps
+  spec.irregularities[0].min_wavelength = 1.0;
+  EXPECT_EQ(error_key(spec), "");
+
+  // An FE mesh of 1.1e8 nodes (55 km of two wires at 1 mm).
+  spec = test::slack_dropper_span();
+  spec.spans = {};
+  spec.spans.count = 1000;
+  spec.spans.length = 55.0;
+  spec.fe.element_length = 1e-3;
+  try {
+    build_fe_model(spec);
+    ADD_FAILURE() << "a mesh of 1.1e8 nodes was built";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "catenary.fe.element_length_m");
+    EXPECT_NE(std::string(e.what()).find("at most 8000000 nodes"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BuildCatenary, ErrorMessageCarriesValueAndWhatIsValid) {

@@ -107,6 +107,22 @@ struct PointMassSpec {
   Placement placement;  ///< where the masses sit
 };
 
+// Size caps: the largest line build_catenary_model(), compute_modes() and build_fe_model()
+// take, so that an oversized case is refused with a message rather than running out of memory
+// or time. The fuzz build defines FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION (the libFuzzer
+// convention; fuzz/CMakeLists.txt) and lowers them, so that every input the fuzzer makes is
+// checked within its timeout under the sanitizers: the same checks on smaller sizes
+// (docs/robustness.md, "Fuzzing").
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+inline constexpr int kMaxModalUnknowns = 256;
+inline constexpr int kMaxChosenModalUnknowns = 256;
+inline constexpr int kMaxSpans = 200;
+inline constexpr long kMaxPointElements = 1000;
+inline constexpr long kMaxFeNodes = 8000;
+inline constexpr int kMaxProfileHarmonics = 2000;
+inline constexpr long kMaxProfileSamples = 100'000;
+inline constexpr double kMaxProfileTerms = 2e6;
+#else
 /// Most sine-term unknowns (wires x sine terms per wire) that compute_modes() takes: the dense
 /// eigenproblem costs O(n^3) time and about 5 n^2 doubles (0.7 GB at the cap; time in
 /// bench/README.md, "Modal discretisation").
@@ -114,6 +130,19 @@ inline constexpr int kMaxModalUnknowns = 4096;
 /// Most unknowns the automatic choice of sine terms (sine_terms = 0) doubles up to; beyond it
 /// the run warns with the estimated error instead (a larger M must be asked for explicitly).
 inline constexpr int kMaxChosenModalUnknowns = 2048;
+/// Most spans of a line (catenary.spans.count, or the entries of lengths_m).
+inline constexpr int kMaxSpans = 10000;
+/// Most point elements (supports, droppers, point masses) once placed along the line.
+inline constexpr long kMaxPointElements = 1'000'000;
+/// Most FE nodes, counted as stations along the line x wires (about 1 kB each at the run).
+inline constexpr long kMaxFeNodes = 8'000'000;
+/// Random irregularity (IrregularitySpec): most harmonics L / wavelength, most table samples
+/// (1/64 of the shortest wavelength apart), and most terms (samples x harmonics) summed to
+/// tabulate it (the time it takes: bench/README.md).
+inline constexpr int kMaxProfileHarmonics = 125'000;
+inline constexpr long kMaxProfileSamples = 8'000'000;
+inline constexpr double kMaxProfileTerms = 2e9;
+#endif
 /// Steady arms (registration arms) holding a contact wire at the supports (FE). Model "arm": a
 /// hinged arm of length l, mass m (or inertia I about the hinge) pulled horizontally by the
 /// wire's pull-off force H: vertical stiffness H / (l cos^3 a) and mass I / (l cos a)^2 at the
