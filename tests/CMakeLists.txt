@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+set(PANTOSIM_TEST_BATCH 8 CACHE STRING "test files per unity-build batch (0 = all in one)")
 include(GoogleTest)
 
 # Library tests: every tests/<folder>/*.cpp but cli/ goes into one GoogleTest executable.
@@ -11,6 +12,11 @@ target_link_libraries(pantosim_tests PRIVATE pantosim fmt::fmt nlohmann_json::nl
 target_include_directories(pantosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pantosim_tests PRIVATE
   PANTOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Compiled in batches of files (CMake's unity build): gtest, Eigen and the library headers are
+# parsed and instantiated once per batch rather than once per file, which is most of the test
+# build's time. So helpers in a file's anonymous namespace need names of their own, and what
+# several files share lives in tests/support/.
+set_target_properties(pantosim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PANTOSIM_TEST_BATCH})
 gtest_discover_tests(pantosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The FE tests and the standards regression again with the baseline SIMD kernels, so that every
 # kernel variant the build machine runs is checked (the default run uses the widest).
@@ -41,6 +47,8 @@ if(PANTOSIM_BUILD_APPS)
       PANTOSIM_CLI="$<TARGET_FILE:pantosim_cli>"
       PANTOSIM_VERSION_STRING="${PROJECT_VERSION}")
     add_dependencies(pantosim_cli_tests pantosim_cli)
+    target_include_directories(pantosim_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    set_target_properties(pantosim_cli_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PANTOSIM_TEST_BATCH})
     gtest_discover_tests(pantosim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endif()

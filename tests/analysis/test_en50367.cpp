@@ -10,9 +10,12 @@
 
 #include "pantosim/analysis/en50367.hpp"
 #include "pantosim/error.hpp"
+#include "support/errors.hpp"
 
 namespace pantosim {
 namespace {
+
+using test::key_of;
 
 constexpr double k200 = 200.0 / 3.6;  // m/s
 
@@ -124,14 +127,6 @@ TEST(En50367, PercentageOfArcing) {
 }
 
 TEST(En50367, BadInputsNameTheKey) {
-  const auto key_of = [](const std::function<void()>& f) -> std::string {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return e.key();
-    }
-    return "no error";
-  };
   const StandardStatistics s = passing();
   EXPECT_EQ(key_of([&] { assess_en50367(s, 0.0); }), "assess.speed_m_s");
   EXPECT_EQ(key_of([&] { assess_en50367(s, std::nan("")); }), "assess.speed_m_s");

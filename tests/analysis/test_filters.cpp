@@ -9,11 +9,15 @@
 
 #include "pantosim/analysis/filters.hpp"
 #include "pantosim/error.hpp"
+#include "support/errors.hpp"
+#include "support/source_tree.hpp"
 
 namespace pantosim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::key_of;
+
+using test::kPi;
 constexpr double kRate = 1000.0;  // Hz: histories sampled every 1 ms step, as the thesis runs
 
 /// |H(f)| of an order-N digital Butterworth made by the pre-warped bilinear transform.
@@ -152,14 +156,6 @@ TEST(Filters, ShortSignals) {
 }
 
 TEST(Filters, BadCutoffOrOrderNamesTheKey) {
-  const auto key_of = [](auto&& f) -> std::string {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return e.key();
-    }
-    return "no error";
-  };
   EXPECT_EQ(key_of([] { design_butterworth_lowpass(4, 500.0, kRate); }), "filter.cutoff_hz");
   EXPECT_EQ(key_of([] { design_butterworth_lowpass(4, 600.0, kRate); }), "filter.cutoff_hz");
   EXPECT_EQ(key_of([] { design_butterworth_lowpass(4, 0.0, kRate); }), "filter.cutoff_hz");
@@ -171,7 +167,7 @@ TEST(Filters, BadCutoffOrOrderNamesTheKey) {
   EXPECT_EQ(key_of([] { design_butterworth_lowpass(4, 20.0, 0.0); }), "filter.sample_rate_hz");
   EXPECT_EQ(key_of([] { zero_phase_lowpass(std::vector<double>(10, 1.0), 30.0); }),
             "filter.cutoff_hz");
-  EXPECT_EQ(key_of([] { design_butterworth_lowpass(kMaxFilterOrder, 499.0, kRate); }), "no error");
+  EXPECT_EQ(key_of([] { design_butterworth_lowpass(kMaxFilterOrder, 499.0, kRate); }), "");
 }
 
 }  // namespace

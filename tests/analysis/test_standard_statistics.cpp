@@ -10,11 +10,13 @@
 
 #include "pantosim/analysis/standard_statistics.hpp"
 #include "pantosim/error.hpp"
+#include "support/errors.hpp"
+#include "support/source_tree.hpp"
 
 namespace pantosim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 /// A history sampled every `dt` s at `speed` m/s from x = 0, force(t) at each sample.
 PantographHistory history(const std::function<double(double)>& force, double duration,
@@ -48,14 +50,7 @@ Supports supports(int num_spans, const PantographHistory& h) {
   return s;
 }
 
-std::string key_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.key();
-  }
-  return "no error";
-}
+using test::key_of;
 
 TEST(StandardStatistics, CentralSpansWindowSkipsEdgeSpans) {
   const std::vector<double> b = {0.0, 50.0, 100.0, 150.0, 200.0};
@@ -243,7 +238,7 @@ TEST(StandardStatistics, SamplingRequirementNamesTheOutputInterval) {
     const Supports sup = supports(4, h);
     standard_statistics(h, sup.positions, sup.uplift);
   };
-  EXPECT_EQ(key_of([&] { run(0.02); }), "no error");  // 50 Hz = 2.5 x 20 Hz exactly
+  EXPECT_EQ(key_of([&] { run(0.02); }), "");  // 50 Hz = 2.5 x 20 Hz exactly
   EXPECT_EQ(key_of([&] { run(0.021); }), "run.output_interval_s");
   EXPECT_EQ(key_of([&] { run(0.025); }), "run.output_interval_s");  // at Nyquist: still this key
   StandardOptions o;
@@ -256,9 +251,9 @@ TEST(StandardStatistics, SamplingRequirementNamesTheOutputInterval) {
   o.arc_threshold = -1.0;
   EXPECT_EQ(key_of([&] { check_standard_options(1e-3, o); }), "statistics.arc_threshold_s");
   o.arc_threshold = 5e-3;
-  EXPECT_EQ(key_of([&] { check_standard_options(1e-3, o); }), "no error");
+  EXPECT_EQ(key_of([&] { check_standard_options(1e-3, o); }), "");
   o.filter.cutoff_hz = 10.0;  // 10 Hz needs a sample every 40 ms
-  EXPECT_EQ(key_of([&] { check_standard_options(0.04, o); }), "no error");
+  EXPECT_EQ(key_of([&] { check_standard_options(0.04, o); }), "");
 }
 
 TEST(StandardStatistics, BadHistories) {

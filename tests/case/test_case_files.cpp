@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kCases = fs::path(PANTOSIM_SOURCE_DIR) / "cases";
+const fs::path kCaseTree = fs::path(PANTOSIM_SOURCE_DIR) / "cases";
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -89,7 +89,7 @@ TEST(BuiltinCase, TextsAreTheFilesInCasesThesis) {
   ASSERT_FALSE(files.empty());
   EXPECT_EQ(files.front().name, "proto1-200.toml");
   for (const BuiltinCaseFile& file : files) {
-    const fs::path path = kCases / "thesis" / file.name;
+    const fs::path path = kCaseTree / "thesis" / file.name;
     ASSERT_TRUE(fs::exists(path)) << path;
     EXPECT_EQ(std::string(file.text), read_text(path))
         << "src/io/case_builtin.cpp has drifted from " << path << "; paste the file's text there";
@@ -98,7 +98,7 @@ TEST(BuiltinCase, TextsAreTheFilesInCasesThesis) {
 
 TEST(BuiltinCase, DefaultCaseIsProto1At200) {
   const Case builtin = default_case();
-  const Case file = read_case(kCases / "thesis" / "proto1-200.toml");
+  const Case file = read_case(kCaseTree / "thesis" / "proto1-200.toml");
   EXPECT_EQ(dump(builtin), dump(file));
   EXPECT_EQ(builtin.source, "<built-in default>");
 
@@ -112,13 +112,13 @@ TEST(BuiltinCase, DefaultCaseIsProto1At200) {
   const std::vector<Override> overrides{{"run.speed_kmh", "180"},
                                         {"catenary.wires[0].tension_n", "2e4"}};
   EXPECT_EQ(dump(default_case(overrides)),
-            dump(read_case(kCases / "thesis" / "proto1-200.toml", overrides)));
+            dump(read_case(kCaseTree / "thesis" / "proto1-200.toml", overrides)));
 }
 
 // ---- the thesis data -----------------------------------------------------------------------
 
 TEST(ThesisCases, BaselineCopperAndPrototype1HoldTables41And42) {
-  const Case c = read_case(kCases / "thesis" / "proto1-200.toml");
+  const Case c = read_case(kCaseTree / "thesis" / "proto1-200.toml");
   const CatenarySpec& cat = c.catenary;
   EXPECT_EQ(cat.method, "modal");
   EXPECT_EQ(cat.spans.count, 3);
@@ -157,11 +157,11 @@ TEST(ThesisCases, BaselineCopperAndPrototype1HoldTables41And42) {
 }
 
 TEST(ThesisCases, VariantsDifferFromTheBaselineOnlyWhereTheThesisSays) {
-  const Case base = read_case(kCases / "thesis" / "proto2-200.toml");
+  const Case base = read_case(kCaseTree / "thesis" / "proto2-200.toml");
   EXPECT_EQ(dump(base.pantographs[0], "p"), dump(thesis_prototype_2(), "p"));  // Table 4.3
 
   // Table 4.5: tensions 9830 N and 11470 N.
-  Case low = read_case(kCases / "thesis" / "low-wave-speed-proto2-200.toml");
+  Case low = read_case(kCaseTree / "thesis" / "low-wave-speed-proto2-200.toml");
   EXPECT_DOUBLE_EQ(low.catenary.wires[0].tension, 9830.0);
   EXPECT_DOUBLE_EQ(low.catenary.wires[1].tension, 11470.0);
   low.catenary.name = base.catenary.name;
@@ -170,7 +170,7 @@ TEST(ThesisCases, VariantsDifferFromTheBaselineOnlyWhereTheThesisSays) {
   EXPECT_EQ(dump(low), dump(base));
 
   // Table 4.6: densities 0.90 / 1.19 kg/m, EI 1604 / 4743 N m^2.
-  Case al = read_case(kCases / "thesis" / "aluminium-proto2-200.toml");
+  Case al = read_case(kCaseTree / "thesis" / "aluminium-proto2-200.toml");
   EXPECT_DOUBLE_EQ(al.catenary.wires[0].linear_density, 0.90);
   EXPECT_DOUBLE_EQ(al.catenary.wires[1].linear_density, 1.19);
   EXPECT_DOUBLE_EQ(al.catenary.wires[0].bending_stiffness, 1604.0);
@@ -183,9 +183,9 @@ TEST(ThesisCases, VariantsDifferFromTheBaselineOnlyWhereTheThesisSays) {
   EXPECT_EQ(dump(al), dump(base));
 
   // 225 km/h: the same as Prototype #1 at 200 km/h without the snapshots.
-  Case fast = read_case(kCases / "thesis" / "proto1-225.toml");
+  Case fast = read_case(kCaseTree / "thesis" / "proto1-225.toml");
   EXPECT_DOUBLE_EQ(fast.run.speed, 225.0 / 3.6);
-  Case slow = read_case(kCases / "thesis" / "proto1-200.toml");
+  Case slow = read_case(kCaseTree / "thesis" / "proto1-200.toml");
   fast.run.speed = slow.run.speed;
   slow.run.snapshot_interval = 0.0;
   EXPECT_EQ(dump(fast), dump(slow));
@@ -197,7 +197,7 @@ TEST(ThesisCases, VariantsDifferFromTheBaselineOnlyWhereTheThesisSays) {
 /// (a catenary alone). Cases must read; the others must read inside a case.
 TEST(CaseFilesInTree, EveryFileLoadsAndItsResolvedTextReadsBack) {
   std::set<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(kCases)) {
+  for (const auto& entry : fs::recursive_directory_iterator(kCaseTree)) {
     // reference.toml is the thesis's published numbers (io/reference.hpp), not a case.
     if (entry.path().filename() == "reference.toml") continue;
     // study.toml defines the standards study (python/pantosim/standards_study.py), not a case.
@@ -205,8 +205,8 @@ TEST(CaseFilesInTree, EveryFileLoadsAndItsResolvedTextReadsBack) {
     if (entry.is_regular_file() && entry.path().extension() == ".toml") files.insert(entry.path());
   }
   ASSERT_GE(files.size(), 13u);
-  const fs::path pantograph = kCases / "thesis" / "prototype-1.toml";
-  const fs::path catenary = kCases / "thesis" / "baseline-copper.toml";
+  const fs::path pantograph = kCaseTree / "thesis" / "prototype-1.toml";
+  const fs::path catenary = kCaseTree / "thesis" / "baseline-copper.toml";
   int num_cases = 0;
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
@@ -242,7 +242,7 @@ TEST(CaseFilesInTree, EveryFileLoadsAndItsResolvedTextReadsBack) {
 }
 
 TEST(CaseFilesInTree, ExamplesHoldWhatTheirNamesSay) {
-  const Case two = read_case(kCases / "examples" / "two-pantographs.toml");
+  const Case two = read_case(kCaseTree / "examples" / "two-pantographs.toml");
   ASSERT_EQ(two.pantographs.size(), 2u);
   EXPECT_DOUBLE_EQ(two.pantographs[0].offset, 0.0);
   EXPECT_DOUBLE_EQ(two.pantographs[1].offset, 60.0);
@@ -253,13 +253,13 @@ TEST(CaseFilesInTree, ExamplesHoldWhatTheirNamesSay) {
   }
   EXPECT_DOUBLE_EQ(two.run.speed, 200.0 / 3.6);
 
-  const Case trolley = read_case(kCases / "examples" / "trolley-wire.toml");
+  const Case trolley = read_case(kCaseTree / "examples" / "trolley-wire.toml");
   EXPECT_EQ(trolley.catenary.wires.size(), 1u);
   EXPECT_EQ(trolley.catenary.supports.size(), 1u);
   EXPECT_TRUE(trolley.catenary.droppers.empty());
   EXPECT_EQ(trolley.pantographs.size(), 1u);
 
-  const Case compound = read_case(kCases / "examples" / "compound.toml");
+  const Case compound = read_case(kCaseTree / "examples" / "compound.toml");
   ASSERT_EQ(compound.catenary.wires.size(), 3u);
   EXPECT_EQ(compound.catenary.wires[1].name, "auxiliary");
   EXPECT_EQ(compound.catenary.droppers.size(), 2u);

@@ -55,7 +55,7 @@ std::string case_text(const std::string& method, const std::string& extra_catena
          "speed_kmh = 200.0\n";
 }
 
-std::string error_of(const std::string& text) {
+std::string error_text(const std::string& text) {
   try {
     parse_case(text, "line.toml", ".");
   } catch (const InputError& e) {
@@ -65,7 +65,7 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(MethodKeys, AnFeOnlyWireKeyUnderTheModalMethodIsAnErrorWithItsLine) {
-  EXPECT_EQ(error_of(case_text("modal", "", "height_m = 1.2\n")),
+  EXPECT_EQ(error_text(case_text("modal", "", "height_m = 1.2\n")),
             "line.toml:17: catenary.wires[1].height_m = 1.2: read by catenary.method = \"fe\" "
             "only, and this catenary has method = \"modal\" (line.toml:4); remove the key, or "
             "write catenary.shared_methods = [\"modal\", \"fe\"] if the catenary is shared "
@@ -76,25 +76,25 @@ TEST(MethodKeys, TheDefaultMethodIsNamedAsTheDefault) {
   const std::string written = case_text("modal", "", "height_m = 1.2\n");
   const std::size_t at = written.find("method = \"modal\"");
   const std::string text = written.substr(0, at) + written.substr(at + 16);  // same lines
-  EXPECT_NE(error_of(text).find("this catenary has method = \"modal\" (the default)"),
+  EXPECT_NE(error_text(text).find("this catenary has method = \"modal\" (the default)"),
             std::string::npos)
-      << error_of(text);
+      << error_text(text);
 }
 
 TEST(MethodKeys, FeOnlyTablesAndDropperKeysUnderTheModalMethodAreErrors) {
-  EXPECT_NE(error_of(case_text("modal", "", "", "[catenary.fe]\npresag_m = 0.05\n"))
+  EXPECT_NE(error_text(case_text("modal", "", "", "[catenary.fe]\npresag_m = 0.05\n"))
                 .find("catenary.fe.presag_m = 0.05: read by catenary.method = \"fe\" only"),
             std::string::npos);
-  EXPECT_NE(error_of(case_text("modal", "", "",
-                               "[[catenary.droppers]]\nupper_wire = "
-                               "\"messenger\"\nlower_wire = \"contact\"\n"
-                               "stiffness_n_m = 1e5\nper_span = 2\nslack = true\n"))
+  EXPECT_NE(error_text(case_text("modal", "", "",
+                                 "[[catenary.droppers]]\nupper_wire = "
+                                 "\"messenger\"\nlower_wire = \"contact\"\n"
+                                 "stiffness_n_m = 1e5\nper_span = 2\nslack = true\n"))
                 .find("catenary.droppers[1].slack = true: read by catenary.method = \"fe\" only"),
             std::string::npos);
 }
 
 TEST(MethodKeys, ModalKeysUnderTheFeMethodAreErrors) {
-  EXPECT_EQ(error_of(case_text("fe", "", "", "[catenary.modal]\nsine_terms = 20\n")),
+  EXPECT_EQ(error_text(case_text("fe", "", "", "[catenary.modal]\nsine_terms = 20\n")),
             "line.toml:26: catenary.modal.sine_terms = 20: read by catenary.method = \"modal\" "
             "only, and this catenary has method = \"fe\" (line.toml:4); remove the key, or write "
             "catenary.shared_methods = [\"modal\", \"fe\"] if the catenary is shared between the "

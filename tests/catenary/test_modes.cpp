@@ -8,12 +8,13 @@
 
 #include "pantosim/catenary/modes.hpp"
 #include "pantosim/error.hpp"
+#include "support/source_tree.hpp"
 #include "support/thesis_specs.hpp"
 
 namespace pantosim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 TEST(Modes, TautStringFrequenciesAreHarmonicsOfTheWaveSpeed) {
   // A string pinned at both ends: f_n = n c / 2L with c = sqrt(T / rho); the sine series is exact.

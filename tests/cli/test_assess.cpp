@@ -15,14 +15,15 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_process.hpp"
+#include "support/source_tree.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::string kThesisDir = std::string(PANTOSIM_SOURCE_DIR) + "/cases/thesis/";
-const std::string kProto1 = kThesisDir + "proto1-200.toml";
+using pantosim::test::kProto1;
+const std::string kThesisDir = pantosim::test::kCases + "thesis/";
 
 using Output = pantosim::test::CliOutput;
 using pantosim::test::shell_quote;

@@ -18,15 +18,16 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_process.hpp"
+#include "support/source_tree.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::string kSourceDir = PANTOSIM_SOURCE_DIR;
-const std::string kThesis = kSourceDir + "/cases/thesis/";
-const std::string kProto1 = kThesis + "proto1-200.toml";
+using pantosim::test::kProto1;
+using pantosim::test::kSourceDir;
+const std::string kThesis = pantosim::test::kCases + "thesis/";
 
 using Output = pantosim::test::CliOutput;
 using pantosim::test::read_text;
@@ -587,12 +588,12 @@ TEST_F(Cli, PlotNeedsAResultsFolder) {
 #endif
 
 // A short thesis run: 40 m of line, 5 modes.
-const std::string kQuick =
+const std::string kQuickView =
     " --set run.end_m=40 --set catenary.modal.num_modes=5 --set run.window.x_max_m=30";
 
 TEST_F(Cli, RunViewAnimatesACaseWithoutSnapshots) {
   SKIP_UNDER_SANITIZERS();
-  const Output o = pantosim("run " + shell_quote(kProto1) + kQuick +
+  const Output o = pantosim("run " + shell_quote(kProto1) + kQuickView +
                             " --set run.snapshot_interval_s=0 --out results --view");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   // 40 m at 200 km/h is 0.72 s: 400 frames would be 1.8 ms, rounded up to 2 steps of 1 ms.
@@ -611,7 +612,8 @@ TEST_F(Cli, RunViewAnimatesACaseWithoutSnapshots) {
   EXPECT_EQ(std::count(snapshots.begin(), snapshots.end(), '\n'), 1 + 361 * 229 * 2);
   EXPECT_NE(files.at("case.toml").find("snapshot_interval_s = 0.002"), std::string::npos);
   // A case with its own snapshots keeps them (every 0.1 s: 8 frames in 0.72 s), without a note.
-  const Output own = pantosim("run " + shell_quote(kProto1) + kQuick + " --out own --view --quiet");
+  const Output own =
+      pantosim("run " + shell_quote(kProto1) + kQuickView + " --out own --view --quiet");
   ASSERT_EQ(own.exit_code, 0) << own.err;
   EXPECT_EQ(own.err, "");
   EXPECT_EQ(own.out.find("view    "), std::string::npos) << own.out;  // --quiet
@@ -621,11 +623,11 @@ TEST_F(Cli, RunViewAnimatesACaseWithoutSnapshots) {
 
 TEST_F(Cli, ViewWritesOnePageForOneOrSeveralFolders) {
   SKIP_UNDER_SANITIZERS();
-  ASSERT_EQ(pantosim("run " + shell_quote(kProto1) + kQuick + " --out a --quiet").exit_code, 0);
-  ASSERT_EQ(
-      pantosim("run " + shell_quote(kProto1) + kQuick + " --set run.speed_kmh=150 --out b --quiet")
-          .exit_code,
-      0);
+  ASSERT_EQ(pantosim("run " + shell_quote(kProto1) + kQuickView + " --out a --quiet").exit_code, 0);
+  ASSERT_EQ(pantosim("run " + shell_quote(kProto1) + kQuickView +
+                     " --set run.speed_kmh=150 --out b --quiet")
+                .exit_code,
+            0);
   const Output one = pantosim("view a");
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(one.out, "view               a/view.html\n");

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_process.hpp"
+#include "support/source_tree.hpp"
 
 namespace {
 
@@ -24,8 +25,8 @@ using Output = pantosim::test::CliOutput;
 using pantosim::test::read_text;
 using pantosim::test::shell_quote;
 
-const std::string kSourceDir = PANTOSIM_SOURCE_DIR;
-const std::string kProto1 = kSourceDir + "/cases/thesis/proto1-200.toml";
+using pantosim::test::kProto1;
+using pantosim::test::kSourceDir;
 /// A short Prototype #1 run (60 m of line, 5 modes), in milliseconds.
 const std::string kQuick =
     " --set run.end_m=60 --set catenary.modal.num_modes=5 --set run.window.x_max_m=50";

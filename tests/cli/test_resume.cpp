@@ -19,12 +19,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_process.hpp"
+#include "support/source_tree.hpp"
 
 namespace {
 
 using namespace pantosim::test;
-
-const std::string kProto1 = std::string(PANTOSIM_SOURCE_DIR) + "/cases/thesis/proto1-200.toml";
 
 class Resume : public CliFixture {
  protected:

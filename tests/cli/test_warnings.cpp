@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cli_process.hpp"
+#include "support/source_tree.hpp"
 
 namespace {
 
@@ -18,8 +19,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using pantosim::test::shell_quote;
 
-const std::string kSourceDir = PANTOSIM_SOURCE_DIR;
-const std::string kProto1 = kSourceDir + "/cases/thesis/proto1-200.toml";
+using pantosim::test::kProto1;
+using pantosim::test::kSourceDir;
 
 class CliWarnings : public pantosim::test::CliFixture {};
 

@@ -21,6 +21,7 @@
 #include "pantosim/study/run_case.hpp"
 #include "pantosim/study/statics.hpp"
 #include "support/fe_runs.hpp"
+#include "support/source_tree.hpp"
 #include "support/thesis_specs.hpp"
 
 namespace pantosim {
@@ -31,7 +32,7 @@ using test::free_run;
 using test::set_pulse;
 using test::wire_energy;
 
-const std::string kCases = std::string(PANTOSIM_SOURCE_DIR) + "/cases";
+using test::kCases;
 constexpr double kG = 9.81;
 
 CatenarySpec string_line(double length, double tension, double density) {
@@ -195,7 +196,7 @@ TEST(LineStitch, StaticsMatchTheHandSolution) {
 // ---- registrations (steady arms) ----------------------------------------------------------------
 
 CatenarySpec benchmark_spans(int spans) {
-  const Case base = read_case(kCases + "/standards/benchmark-2015-320.toml");
+  const Case base = read_case(kCases + "standards/benchmark-2015-320.toml");
   CatenarySpec c = base.catenary;
   c.spans.count = spans;
   return c;
@@ -466,7 +467,7 @@ TEST(LineIrregularity, RandomProfileHasItsRmsBandAndSeed) {
 // A constant surface offset moves the reference with it: the run is unchanged bit for bit. A
 // bump changes nothing before the pantograph reaches it.
 TEST(LineIrregularity, TheSurfaceOffsetEntersTheContactOnly) {
-  for (const char* file : {"/thesis/proto1-200.toml", "/standards/benchmark-2015-275.toml"}) {
+  for (const char* file : {"thesis/proto1-200.toml", "standards/benchmark-2015-275.toml"}) {
     SCOPED_TRACE(file);
     Case c = read_case(kCases + file, {{"run.end_m", "120"}});
     c.run.window = StatisticsWindow{};  // the case's window lies beyond 120 m
@@ -501,7 +502,7 @@ TEST(LineIrregularity, TheSurfaceOffsetEntersTheContactOnly) {
 // ---- stagger -----------------------------------------------------------------------------------
 
 TEST(LineStagger, LateralPathFollowsTheZigZagExactly) {
-  for (const char* file : {"/thesis/proto1-200.toml", "/standards/benchmark-2015-275.toml"}) {
+  for (const char* file : {"thesis/proto1-200.toml", "standards/benchmark-2015-275.toml"}) {
     SCOPED_TRACE(file);
     Case c = read_case(kCases + file);
     StaggerSpec stagger;

@@ -10,6 +10,7 @@
 
 #include "pantosim/error.hpp"
 #include "pantosim/pantograph/pantograph.hpp"
+#include "support/errors.hpp"
 #include "support/thesis_specs.hpp"
 
 namespace pantosim {
@@ -52,14 +53,7 @@ double frequency(const std::vector<double>& y, double dt) {
   return 2 * std::numbers::pi * static_cast<double>(t.size() - 1) / (t.back() - t.front());
 }
 
-std::string key_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.key();
-  }
-  return "";
-}
+using test::key_of;
 
 TEST(Uplift, QuadraticAndTableLawsAndTheRunningDirection) {
   PantographSpec p = test::one_mass(10.0, 1000.0, 10.0, 5e4, 70.0);

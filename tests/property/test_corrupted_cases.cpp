@@ -19,8 +19,8 @@ namespace {
 
 using namespace pantosim;
 
-constexpr unsigned kSeed = 7031;
-constexpr int kTrials = 60;
+constexpr unsigned kCorruptionSeed = 7031;
+constexpr int kCorruptionTrials = 60;
 
 TEST(PropertyCases, TheBaseCaseIsValid) {
   const std::string text = test::case_text(test::base_case_tables());
@@ -29,8 +29,8 @@ TEST(PropertyCases, TheBaseCaseIsValid) {
 }
 
 TEST(PropertyCases, OneBrokenValueIsAnInputErrorNamingItsKey) {
-  for (int trial = 0; trial < kTrials; ++trial) {
-    const unsigned seed = kSeed + static_cast<unsigned>(trial);
+  for (int trial = 0; trial < kCorruptionTrials; ++trial) {
+    const unsigned seed = kCorruptionSeed + static_cast<unsigned>(trial);
     std::mt19937 rng(seed);
     const test::CorruptedCase bad = test::corrupt_case(rng);
     const std::string note = fmt::format("seed {} ({}):\n{}", seed, bad.what, bad.text);

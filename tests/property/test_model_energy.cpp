@@ -6,7 +6,7 @@
 /// the kick's, so the strip force stays within 10 % of the uplift). The total energy (modal energy of the line, kinetic and spring energy of the
 /// stages, contact spring, work potential of the uplift) then changes only by RK4's error: it
 /// stays small and falls at least 8-fold when the step is halved (RK4: 16-fold), unless it is
-/// already at round-off. Every case comes from std::mt19937 seeded with kSeed + trial.
+/// already at round-off. Every case comes from std::mt19937 seeded with kEnergySeed + trial.
 
 #include <gtest/gtest.h>
 
@@ -24,18 +24,18 @@
 namespace pantosim {
 namespace {
 
-constexpr unsigned kSeed = 20261217;
+constexpr unsigned kEnergySeed = 20261217;
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kTrials = 4;  // the sanitizers run ~10x slower
+constexpr int kEnergyTrials = 4;  // the sanitizers run ~10x slower
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-constexpr int kTrials = 4;
+constexpr int kEnergyTrials = 4;
 #else
-constexpr int kTrials = 16;
+constexpr int kEnergyTrials = 16;
 #endif
 #else
-constexpr int kTrials = 16;
+constexpr int kEnergyTrials = 16;
 #endif
 
 /// Total energy of the standing run (modal state first, then the pantograph's [y, v]; the
@@ -140,8 +140,8 @@ TEST(ModelEnergy, UndampedRandomModelsKeepTheirEnergyWithinTheIntegratorsError) 
   options.max_pantographs = 1;
   options.method = "modal";
   int checked = 0;
-  for (int trial = 0; trial < kTrials; ++trial) {
-    const unsigned seed = kSeed + static_cast<unsigned>(trial);
+  for (int trial = 0; trial < kEnergyTrials; ++trial) {
+    const unsigned seed = kEnergySeed + static_cast<unsigned>(trial);
     std::mt19937 rng(seed);
     const test::RandomCase rc = test::random_case(rng, options);
     const std::string note = "seed " + std::to_string(seed) + " (tests/support/random_case.hpp)";
@@ -168,7 +168,7 @@ TEST(ModelEnergy, UndampedRandomModelsKeepTheirEnergyWithinTheIntegratorsError) 
     }
     ++checked;
   }
-  EXPECT_EQ(checked, kTrials);
+  EXPECT_EQ(checked, kEnergyTrials);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 /// Property tests: randomly generated valid catenaries (1-3 wires, supports, droppers, point
 /// masses) and pantographs (1-3 stages) in physical ranges never give non-finite results and
 /// always satisfy the invariants of the modal model and of the statistics. Every case comes
-/// from a std::mt19937 seeded from kSeed + trial; failures print the seed, so a failing case is
+/// from a std::mt19937 seeded from kRandomModelSeed + trial; failures print the seed, so a failing case is
 /// reproduced by rerunning with that seed (docs/robustness.md).
 
 #include <algorithm>
@@ -25,18 +25,19 @@ namespace {
 
 using namespace pantosim;
 
-constexpr unsigned kSeed = 20240611;
+constexpr unsigned kRandomModelSeed = 20240611;
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kTrials = 6;  // the sanitizers run ~10x slower: fewer cases, the same properties
+constexpr int kRandomModelTrials =
+    6;  // the sanitizers run ~10x slower: fewer cases, the same properties
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-constexpr int kTrials = 6;
+constexpr int kRandomModelTrials = 6;
 #else
-constexpr int kTrials = 40;
+constexpr int kRandomModelTrials = 40;
 #endif
 #else
-constexpr int kTrials = 40;
+constexpr int kRandomModelTrials = 40;
 #endif
 
 double uniform(std::mt19937& rng, double lo, double hi) {
@@ -120,8 +121,8 @@ std::string seed_note(unsigned seed) {
 }
 
 TEST(PropertyModes, RandomCatenariesGiveOrthogonalAscendingFiniteModes) {
-  for (int trial = 0; trial < kTrials; ++trial) {
-    const unsigned seed = kSeed + static_cast<unsigned>(trial);
+  for (int trial = 0; trial < kRandomModelTrials; ++trial) {
+    const unsigned seed = kRandomModelSeed + static_cast<unsigned>(trial);
     std::mt19937 rng(seed);
     const CatenarySpec spec = random_catenary(rng);
     CatenaryModel model;
@@ -160,8 +161,8 @@ TEST(PropertyModes, RandomCatenariesGiveOrthogonalAscendingFiniteModes) {
 }
 
 TEST(PropertySimulation, RandomModelsGiveFiniteRunsAndBoundedStatistics) {
-  for (int trial = 0; trial < kTrials; ++trial) {
-    const unsigned seed = kSeed + 1000u + static_cast<unsigned>(trial);
+  for (int trial = 0; trial < kRandomModelTrials; ++trial) {
+    const unsigned seed = kRandomModelSeed + 1000u + static_cast<unsigned>(trial);
     std::mt19937 rng(seed);
     const CatenarySpec spec = random_catenary(rng);
     std::vector<PantographSpec> pantographs = {random_pantograph(rng)};

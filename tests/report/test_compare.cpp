@@ -22,7 +22,7 @@ namespace pantosim {
 namespace {
 
 namespace fs = std::filesystem;
-using json = nlohmann::ordered_json;
+using ordered_json = nlohmann::ordered_json;
 
 class Compare : public ::testing::Test {
  protected:
@@ -40,7 +40,7 @@ class Compare : public ::testing::Test {
                       double loss_fraction = 0.0) {
     const fs::path dir = root_ / name;
     fs::create_directories(dir);
-    json pantographs = json::array();
+    ordered_json pantographs = ordered_json::array();
     for (std::size_t i = 0; i < max_n.size(); ++i) {
       pantographs.push_back({{"name", fmt::format("p{}", i)},
                              {"contact",
@@ -50,17 +50,19 @@ class Compare : public ::testing::Test {
                                {"std_n", 25.0},
                                {"percent_variation", 50.0},
                                {"loss_fraction", loss_fraction},
-                               {"loss_events", json::array()},
+                               {"loss_events", ordered_json::array()},
                                {"static_uplift_n", 100.0}}}});
     }
-    write(dir / "summary.json", json{{"case", "c.toml"},
-                                     {"overrides", {"run.speed_kmh=200"}},
-                                     {"pantosim_version", "9.9.9"},
-                                     {"pantographs", pantographs}});
+    write(dir / "summary.json", ordered_json{{"case", "c.toml"},
+                                             {"overrides", {"run.speed_kmh=200"}},
+                                             {"pantosim_version", "9.9.9"},
+                                             {"pantographs", pantographs}});
     return dir;
   }
 
-  static void write(const fs::path& path, const json& j) { std::ofstream(path) << j.dump(2); }
+  static void write(const fs::path& path, const ordered_json& j) {
+    std::ofstream(path) << j.dump(2);
+  }
 
   static const ComparedStatistic& statistic(const Comparison& c, std::size_t group,
                                             const std::string& name) {
@@ -151,18 +153,18 @@ TEST_F(Compare, AssessmentStatisticsWhereEveryFolderHasThem) {
   const fs::path a = run_folder("a", {150.0});
   const fs::path b = run_folder("b", {150.0});
   auto assessment = [](double mean) {
-    return json{{"pantographs",
-                 {{{"name", "p0"},
-                   {"statistics",
-                    {{"mean_n", mean},
-                     {"std_n", 20.0},
-                     {"statistical_max_n", mean + 60.0},
-                     {"statistical_min_n", mean - 60.0},
-                     {"max_filtered", {{"value_n", 170.0}}},
-                     {"min_filtered", {{"value_n", 40.0}}},
-                     {"max_support_uplift_m", nullptr},
-                     {"loss_of_contact_percent", 0.0},
-                     {"nq_percent", 0.0}}}}}}};
+    return ordered_json{{"pantographs",
+                         {{{"name", "p0"},
+                           {"statistics",
+                            {{"mean_n", mean},
+                             {"std_n", 20.0},
+                             {"statistical_max_n", mean + 60.0},
+                             {"statistical_min_n", mean - 60.0},
+                             {"max_filtered", {{"value_n", 170.0}}},
+                             {"min_filtered", {{"value_n", 40.0}}},
+                             {"max_support_uplift_m", nullptr},
+                             {"loss_of_contact_percent", 0.0},
+                             {"nq_percent", 0.0}}}}}}};
   };
   write(a / "assessment.json", assessment(100.0));
   EXPECT_EQ(compare_results({a, b}).groups[0].statistics.size(), 8u);  // b has none: not compared
@@ -190,7 +192,7 @@ TEST_F(Compare, SweepPointsAreMatchedByTheirValues) {
   auto sweep = [this](const std::string& name, const std::vector<std::pair<int, double>>& points) {
     const fs::path dir = root_ / name;
     fs::create_directories(dir);
-    json rows = json::array();
+    ordered_json rows = ordered_json::array();
     for (const auto& [speed, max] : points) {
       rows.push_back({{"run.speed_kmh", speed},
                       {"max_n", max},
@@ -202,9 +204,10 @@ TEST_F(Compare, SweepPointsAreMatchedByTheirValues) {
                       {"loss_fraction", 0.0},
                       {"error", nullptr}});
     }
-    write(dir / "sweep.json", json{{"case", "c.toml"},
-                                   {"vary", {{{"key", "run.speed_kmh"}, {"values", {150, 200}}}}},
-                                   {"points", rows}});
+    write(dir / "sweep.json",
+          ordered_json{{"case", "c.toml"},
+                       {"vary", {{{"key", "run.speed_kmh"}, {"values", {150, 200}}}}},
+                       {"points", rows}});
     return dir;
   };
   // The second sweep lists its points in another order: they are matched by value.
@@ -250,7 +253,7 @@ TEST_F(Compare, BadInputNamesTheFolderOrTheOption) {
 TEST_F(Compare, JsonHoldsEverythingAndNullForMissing) {
   const Comparison c = compare_results({run_folder("a", {150.0, 1.0}), run_folder("b", {165.0})},
                                        parse_compare_tolerance({"0.2"}, {}));
-  const json j = json::parse(comparison_json(c));
+  const ordered_json j = ordered_json::parse(comparison_json(c));
   EXPECT_EQ(j["pantosim_version"], version());
   EXPECT_EQ(j["kind"], "run");
   EXPECT_EQ(j["checked"], true);

@@ -10,13 +10,14 @@
 
 #include "pantosim/report/writers.hpp"
 #include "pantosim/study/run_case.hpp"
+#include "support/source_tree.hpp"
 
 namespace pantosim {
 namespace {
 
 using nlohmann::json;
 
-const std::string kCases = std::string(PANTOSIM_SOURCE_DIR) + "/cases/";
+using test::kCases;
 
 json summary_of(const std::string& file, const std::vector<Override>& overrides) {
   const Case c = read_case(kCases + file, overrides);

@@ -19,12 +19,13 @@
 #include "pantosim/simulation/plausibility.hpp"
 #include "pantosim/simulation/simulation.hpp"
 #include "pantosim/study/run_case.hpp"
+#include "support/source_tree.hpp"
 #include "support/thesis_specs.hpp"
 
 namespace pantosim {
 namespace {
 
-const std::string kCases = std::string(PANTOSIM_SOURCE_DIR) + "/cases/";
+using test::kCases;
 
 /// The thesis Prototype #1 case, with overrides.
 Case thesis_case(const std::vector<Override>& overrides = {}) {

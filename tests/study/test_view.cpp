@@ -11,11 +11,12 @@
 #include "pantosim/simulation/run_plan.hpp"
 #include "pantosim/study/run_case.hpp"
 #include "pantosim/study/view.hpp"
+#include "support/source_tree.hpp"
 
 namespace pantosim {
 namespace {
 
-const std::string kCases = std::string(PANTOSIM_SOURCE_DIR) + "/cases/";
+using test::kCases;
 
 std::vector<Override> with(std::vector<Override> a, const std::vector<Override>& b) {
   a.insert(a.end(), b.begin(), b.end());
