@@ -107,8 +107,8 @@ struct PointMassSpec {
   Placement placement;  ///< where the masses sit
 };
 
-// Size caps: the largest line build_catenary_model(), compute_modes() and build_fe_model()
-// take, so that an oversized case is refused with a message rather than running out of memory
+// Size caps: the largest line build_catenary(), compute_modes() and build_fe_model() take,
+// so that an oversized case is refused with a message rather than running out of memory
 // or time. The fuzz build defines FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION (the libFuzzer
 // convention; fuzz/CMakeLists.txt) and lowers them, so that every input the fuzzer makes is
 // checked within its timeout under the sanitizers: the same checks on smaller sizes
@@ -134,11 +134,11 @@ inline constexpr int kMaxChosenModalUnknowns = 2048;
 inline constexpr int kMaxSpans = 10000;
 /// Most point elements (supports, droppers, point masses) once placed along the line.
 inline constexpr long kMaxPointElements = 1'000'000;
-/// Most FE nodes, counted as stations along the line x wires (about 1 kB each at the run).
+/// Most FE nodes, counted as stations along the line x wires (about 1 kB each in memory).
 inline constexpr long kMaxFeNodes = 8'000'000;
 /// Random irregularity (IrregularitySpec): most harmonics L / wavelength, most table samples
-/// (1/64 of the shortest wavelength apart), and most terms (samples x harmonics) summed to
-/// tabulate it (the time it takes: bench/README.md).
+/// (1/64 of the shortest wavelength apart), and most terms (samples x harmonics, one sine
+/// each) summed to tabulate it.
 inline constexpr int kMaxProfileHarmonics = 125'000;
 inline constexpr long kMaxProfileSamples = 8'000'000;
 inline constexpr double kMaxProfileTerms = 2e9;
