@@ -123,7 +123,7 @@ TEST(BuildCatenary, SpansAndDiscretisationAreChecked) {
 
 // The size caps (catenary_spec.hpp) refuse an oversized line by the key that makes it large,
 // counted before anything of that size is made: each case below would otherwise take gigabytes
-// or hours.
+// or minutes (the 3e10-term irregularity about ten).
 TEST(BuildCatenary, OversizedLinesAreRefusedByTheKeyThatMakesThemLarge) {
   CatenarySpec spec = test::thesis_baseline();
   spec.spans.count = kMaxSpans + 1;
