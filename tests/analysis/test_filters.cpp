@@ -16,7 +16,6 @@ namespace pantosim {
 namespace {
 
 using test::key_of;
-
 using test::kPi;
 constexpr double kRate = 1000.0;  // Hz: histories sampled every 1 ms step, as the thesis runs
 
@@ -167,7 +166,7 @@ TEST(Filters, BadCutoffOrOrderNamesTheKey) {
   EXPECT_EQ(key_of([] { design_butterworth_lowpass(4, 20.0, 0.0); }), "filter.sample_rate_hz");
   EXPECT_EQ(key_of([] { zero_phase_lowpass(std::vector<double>(10, 1.0), 30.0); }),
             "filter.cutoff_hz");
-  EXPECT_EQ(key_of([] { design_butterworth_lowpass(kMaxFilterOrder, 499.0, kRate); }), "");
+  EXPECT_EQ(key_of([] { design_butterworth_lowpass(kMaxFilterOrder, 499.0, kRate); }), "no error");
 }
 
 }  // namespace

@@ -238,7 +238,7 @@ TEST(StandardStatistics, SamplingRequirementNamesTheOutputInterval) {
     const Supports sup = supports(4, h);
     standard_statistics(h, sup.positions, sup.uplift);
   };
-  EXPECT_EQ(key_of([&] { run(0.02); }), "");  // 50 Hz = 2.5 x 20 Hz exactly
+  EXPECT_EQ(key_of([&] { run(0.02); }), "no error");  // 50 Hz = 2.5 x 20 Hz exactly
   EXPECT_EQ(key_of([&] { run(0.021); }), "run.output_interval_s");
   EXPECT_EQ(key_of([&] { run(0.025); }), "run.output_interval_s");  // at Nyquist: still this key
   StandardOptions o;
@@ -251,9 +251,9 @@ TEST(StandardStatistics, SamplingRequirementNamesTheOutputInterval) {
   o.arc_threshold = -1.0;
   EXPECT_EQ(key_of([&] { check_standard_options(1e-3, o); }), "statistics.arc_threshold_s");
   o.arc_threshold = 5e-3;
-  EXPECT_EQ(key_of([&] { check_standard_options(1e-3, o); }), "");
+  EXPECT_EQ(key_of([&] { check_standard_options(1e-3, o); }), "no error");
   o.filter.cutoff_hz = 10.0;  // 10 Hz needs a sample every 40 ms
-  EXPECT_EQ(key_of([&] { check_standard_options(0.04, o); }), "");
+  EXPECT_EQ(key_of([&] { check_standard_options(0.04, o); }), "no error");
 }
 
 TEST(StandardStatistics, BadHistories) {

@@ -10,14 +10,15 @@
 
 namespace pantosim::test {
 
-/// The key of the InputError that `f` throws, or "" when it throws none.
+/// The key of the InputError that `f` throws, or "no error" when it throws none (not "", so
+/// that an error with an empty key cannot pass for none).
 inline std::string key_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
     return e.key();
   }
-  return "";
+  return "no error";
 }
 
 }  // namespace pantosim::test
