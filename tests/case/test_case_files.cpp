@@ -13,13 +13,14 @@
 
 #include "pantosim/case/case.hpp"
 #include "pantosim/error.hpp"
+#include "support/source_tree.hpp"
 
 namespace pantosim {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kCaseTree = fs::path(PANTOSIM_SOURCE_DIR) / "cases";
+const fs::path kCaseTree = test::kCases;  // the same tree, as a path
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
