@@ -114,8 +114,8 @@ struct PointMassSpec {
 // checked within its timeout under the sanitizers: the same checks on smaller sizes
 // (docs/robustness.md, "Fuzzing").
 #ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
-inline constexpr int kMaxModalUnknowns = 256;
-inline constexpr int kMaxChosenModalUnknowns = 256;
+inline constexpr int kMaxModalUnknowns = 128;
+inline constexpr int kMaxChosenModalUnknowns = 128;
 inline constexpr int kMaxSpans = 200;
 inline constexpr long kMaxPointElements = 1000;
 inline constexpr long kMaxFeNodes = 8000;
