@@ -74,14 +74,18 @@ BENCHMARK(BM_FeStep)
 // step() over whole passages of a case file as written (optionally with overrides), for the
 // targets of bench/README.md: Arg 0 the 10-span 2015 benchmark at 320 km/h (lumped mass),
 // Arg 1 the same with catenary.fe.mass_matrix = "consistent", Arg 2 the 2 km line
-// (cases/examples/long-line-2km.toml: 36 spans, two pantographs 200 m apart).
+// (cases/examples/long-line-2km.toml: 36 spans, two pantographs 200 m apart, a moving window),
+// Arg 3 the same line integrated whole (no moving window).
 void BM_FeCaseStep(benchmark::State& state) {
   const std::filesystem::path root(PANTOSIM_SOURCE_DIR);
   const int which = static_cast<int>(state.range(0));
   const Case c = which == 0   ? read_case(root / "cases/standards/benchmark-2015-320.toml")
                  : which == 1 ? read_case(root / "cases/standards/benchmark-2015-320.toml",
                                           {{"catenary.fe.mass_matrix", "\"consistent\""}})
-                              : read_case(root / "cases/examples/long-line-2km.toml");
+                 : which == 2 ? read_case(root / "cases/examples/long-line-2km.toml")
+                              : read_case(root / "cases/examples/long-line-2km.toml",
+                                          {{"catenary.fe.moving_window_ahead_m", "0.0"},
+                                           {"catenary.fe.moving_window_behind_m", "0.0"}});
   const CatenaryLine line = build_line(c.catenary);
   const RunModel model = prepare_run(line, c.pantographs, c.run);
   RunData data = make_run_data(model);
@@ -101,10 +105,17 @@ void BM_FeCaseStep(benchmark::State& state) {
   state.SetLabel(fmt::format("{}, {}",
                              which == 0   ? "benchmark-2015-320"
                              : which == 1 ? "benchmark-2015-320 consistent"
-                                          : "long-line-2km",
+                             : which == 2 ? "long-line-2km, moving window"
+                                          : "long-line-2km, whole line",
                              simd_variant()));
 }
-BENCHMARK(BM_FeCaseStep)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+BENCHMARK(BM_FeCaseStep)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(3.0);
 
 // One full solve with the step's iteration matrix (10 spans): Arg -1 the one-sided BandedLdlt,
 // Arg k the partitioned BandedPartitionedLdlt with SIMD variant k of available_simd_variants()

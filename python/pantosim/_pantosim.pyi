@@ -196,14 +196,21 @@ class FeSpec:
     """gravity, m/s^2. Case-file key: gravity_m_s2."""
     presag: float
     """contact-wire pre-sag at mid-span, m. Case-file key: presag_m."""
-    def __init__(self, *, element_length: float = ..., mass_matrix: str = ..., rayleigh_mass: float = ..., rayleigh_stiffness: float = ..., damping_ratio: float = ..., damping_frequencies: list[float] = ..., gravity: float = ..., presag: float = ...) -> None: ...
+    line_ends: str
+    """wire ends at x = 0 and L: "anchored" or "absorbing". Case-file key: line_ends."""
+    moving_window_ahead: float
+    """moving window: line kept ahead of the pantographs, m; 0 = whole line. Case-file key: moving_window_ahead_m."""
+    moving_window_behind: float
+    """moving window: line kept behind the pantographs, m. Case-file key: moving_window_behind_m."""
+    moving_window_absorbing: float
+    """moving window: absorbing layer at each cut end, m. Case-file key: moving_window_absorbing_m."""
+    def __init__(self, *, element_length: float = ..., mass_matrix: str = ..., rayleigh_mass: float = ..., rayleigh_stiffness: float = ..., damping_ratio: float = ..., damping_frequencies: list[float] = ..., gravity: float = ..., presag: float = ..., line_ends: str = ..., moving_window_ahead: float = ..., moving_window_behind: float = ..., moving_window_absorbing: float = ...) -> None: ...
     @staticmethod
     def from_dict(d: Mapping[str, Any], key: str = "") -> FeSpec: ...
     def to_dict(self) -> dict[str, Any]: ...
     @staticmethod
     def fields() -> list[dict[str, Any]]: ...
     def __eq__(self, other: object) -> bool: ...
-    line_ends: str
 
 class SpanSpec:
     """The spans from x = 0: either count x length, or a list of lengths."""

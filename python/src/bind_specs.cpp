@@ -179,15 +179,17 @@ void bind_specs(py::module_& m) {
       PANTOSIM_MEMBER(ModalSpec, sine_terms), PANTOSIM_MEMBER(ModalSpec, num_modes),
       PANTOSIM_MEMBER(ModalSpec, cutoff_frequency), PANTOSIM_MEMBER(ModalSpec, damping_ratio),
       PANTOSIM_MEMBER(ModalSpec, tolerance), PANTOSIM_MEMBER(ModalSpec, unconverged_on_purpose));
-  bind_spec<FeSpec>(m, "FeSpec",
-                    "How the finite-element model is meshed, loaded and damped (method \"fe\", "
-                    "docs/fe-model.md); its time integration is RunConfig.integrator.",
-                    PANTOSIM_MEMBER(FeSpec, element_length), PANTOSIM_MEMBER(FeSpec, mass_matrix),
-                    PANTOSIM_MEMBER(FeSpec, rayleigh_mass),
-                    PANTOSIM_MEMBER(FeSpec, rayleigh_stiffness),
-                    PANTOSIM_MEMBER(FeSpec, damping_ratio),
-                    PANTOSIM_MEMBER(FeSpec, damping_frequencies), PANTOSIM_MEMBER(FeSpec, gravity),
-                    PANTOSIM_MEMBER(FeSpec, presag), PANTOSIM_MEMBER(FeSpec, line_ends));
+  bind_spec<FeSpec>(
+      m, "FeSpec",
+      "How the finite-element model is meshed, loaded and damped (method \"fe\", "
+      "docs/fe-model.md); its time integration is RunConfig.integrator.",
+      PANTOSIM_MEMBER(FeSpec, element_length), PANTOSIM_MEMBER(FeSpec, mass_matrix),
+      PANTOSIM_MEMBER(FeSpec, rayleigh_mass), PANTOSIM_MEMBER(FeSpec, rayleigh_stiffness),
+      PANTOSIM_MEMBER(FeSpec, damping_ratio), PANTOSIM_MEMBER(FeSpec, damping_frequencies),
+      PANTOSIM_MEMBER(FeSpec, gravity), PANTOSIM_MEMBER(FeSpec, presag),
+      PANTOSIM_MEMBER(FeSpec, line_ends), PANTOSIM_MEMBER(FeSpec, moving_window_ahead),
+      PANTOSIM_MEMBER(FeSpec, moving_window_behind),
+      PANTOSIM_MEMBER(FeSpec, moving_window_absorbing));
   bind_spec<SpanSpec>(m, "SpanSpec",
                       "The spans from x = 0: either count x length, or a list of lengths.",
                       PANTOSIM_MEMBER(SpanSpec, count), PANTOSIM_MEMBER(SpanSpec, length),

@@ -699,6 +699,26 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
   require_non_negative("catenary.fe.gravity_m_s2", f.gravity);
   if (!std::isfinite(f.presag))
     fail("catenary.fe.presag_m", format_value(f.presag), "must be a finite number");
+  require_non_negative("catenary.fe.moving_window_ahead_m", f.moving_window_ahead);
+  require_non_negative("catenary.fe.moving_window_behind_m", f.moving_window_behind);
+  if (!(std::isfinite(f.moving_window_absorbing) && f.moving_window_absorbing > 0.0)) {
+    fail("catenary.fe.moving_window_absorbing_m", format_value(f.moving_window_absorbing),
+         "must be a length > 0 m (e.g. 100)");
+  }
+  if (f.moving_window_ahead > 0.0 || f.moving_window_behind > 0.0) {
+    for (const auto& [key, margin] :
+         {std::pair{"catenary.fe.moving_window_ahead_m", f.moving_window_ahead},
+          std::pair{"catenary.fe.moving_window_behind_m", f.moving_window_behind}}) {
+      if (!(std::isfinite(margin) && margin >= f.moving_window_absorbing)) {
+        fail(key, format_value(margin),
+             fmt::format(
+                 "a moving window needs both margins at least as long as its "
+                 "absorbing layer, catenary.fe.moving_window_absorbing_m = {} m (they include "
+                 "it)",
+                 format_value(f.moving_window_absorbing)));
+      }
+    }
+  }
   return model;
 }
 

@@ -15,7 +15,10 @@ CatenaryLine build_line(const CatenarySpec& spec) {
   if (spec.method == "fe") {
     FeModel model = build_fe_model(spec);
     FeStatics statics = solve_fe_statics(model);
-    return {FeLine{std::move(model), std::move(statics)}};
+    FeLine line;
+    line.model = std::move(model);
+    line.statics = std::move(statics);
+    return {std::move(line)};
   }
   CatenaryModel model = build_catenary(spec);
   ModalBasis modes = compute_modes(model);

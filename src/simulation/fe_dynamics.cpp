@@ -363,7 +363,8 @@ void FeDynamics::predict(FeData& d, long step, std::span<const double> forces) c
     double* a = d.a.data();
     double* up = d.up.data();
     double* vp = d.vp.data();
-    if (step % kStiffnessResync == 0) {
+    if (step % kStiffnessResync == 0 || d.products_stale) {
+      d.products_stale = false;
       for (int i = 0; i < n; ++i) {
         up[i] = u[i] + dt * v[i] + sc.cu * a[i];
         vp[i] = v[i] + sc.cvel * a[i];
@@ -613,6 +614,37 @@ void FeDynamics::start(FeData& d, std::span<const double> forces) const {
   internal -= ma;  // zero up to round-off: r(0) = 0 at statics
   set_natural(d.a, a);
   set_natural(d.internal, internal);
+}
+
+FeData FeDynamics::carry_over(const FeDynamics& from, FeData& old) const {
+  from.sync_state(old);
+  FeData d = make_data(static_cast<int>(old.contact.size()), old.slot);
+  const int shift = line->first_dof - from.line->first_dof;  // new DOF i is old DOF i + shift
+  const int n_old = static_cast<int>(from.storage.size());
+  for (size_t i = 0; i < storage.size(); ++i) {
+    const int j = static_cast<int>(i) + shift;
+    if (j < 0 || j >= n_old) continue;
+    const int to = storage[i];
+    const int at = from.storage[static_cast<size_t>(j)];
+    d.u(to) = old.u(at);
+    d.v(to) = old.v(at);
+    d.a(to) = old.a(at);
+    d.internal(to) = old.internal(at);
+  }
+  // Droppers by their index in the whole line (both lists ascending).
+  const std::vector<int>& origin = line->dropper_origin;
+  const std::vector<int>& old_origin = from.line->dropper_origin;
+  size_t k_old = 0;
+  for (size_t k = 0; k < origin.size() && k < d.slack.size(); ++k) {
+    while (k_old < old_origin.size() && old_origin[k_old] < origin[k]) ++k_old;
+    if (k_old < old_origin.size() && old_origin[k_old] == origin[k]) d.slack[k] = old.slack[k_old];
+  }
+  d.trial_slack = d.slack;
+  d.factored_slack.clear();  // the next begin_passes() updates the solver for these states
+  d.state_stored = true;
+  d.predicted = false;
+  d.products_stale = true;
+  return d;
 }
 
 double FeDynamics::velocity(const FeData& d, int i) const {

@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numbers>
 
 #include "pantosim/error.hpp"
@@ -584,6 +586,70 @@ void start_implicit(const RunModel& m, const FeDynamics& line, RunData& d) {
   line.begin_passes(ld, d.statistics);
 }
 
+// The FE constants the run uses now: the moving window's in use, or the run model's.
+const FeDynamics& fe_dynamics_now(const RunModel& m, const RunData& d) {
+  return d.fe_window_dynamics ? *d.fe_window_dynamics : std::get<FeDynamics>(m.dynamics);
+}
+
+// The windows of an FE run's moving window (docs/fe-model.md, "Moving window"): each keeps
+// moving_window_behind_m behind the rear contact point and moving_window_ahead_m ahead of the front one over
+// every step it serves; a new one starts when a step would leave either margin short, reaching
+// half an absorbing layer further in the direction of travel (so its cut behind lies in the
+// middle of the last window's layer, where the wire has been damped). Empty when the line
+// needs no cut.
+std::vector<FeWindow> plan_fe_windows(const RunModel& m, const FeLine& line) {
+  const FeSpec& fe = line.model.fe;
+  if (!(fe.moving_window_ahead > 0.0 || fe.moving_window_behind > 0.0) || line.model.num_dofs == 0)
+    return {};
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double first = line.model.dof_position.front();
+  const double last = line.model.dof_position.back();
+  const auto [min_offset, max_offset] =
+      std::minmax_element(m.contacts.offset.begin(), m.contacts.offset.end());
+  const RunSchedule& sc = m.schedule;
+  const bool forward = sc.speed >= 0.0;
+  const double low_margin = forward ? fe.moving_window_behind : fe.moving_window_ahead;
+  const double high_margin = forward ? fe.moving_window_ahead : fe.moving_window_behind;
+  const double jump = 0.5 * fe.moving_window_absorbing;
+  std::vector<FeWindow> out;
+  for (long step = 0; step < sc.num_steps; ++step) {
+    const double a = sc.leading_position(sc.time(step));
+    const double b = sc.leading_position(sc.time(step + 1));
+    const double low = std::min(a, b) - *max_offset - low_margin;
+    const double high = std::max(a, b) - *min_offset + high_margin;
+    if (!out.empty() && low >= out.back().start && high <= out.back().end) continue;
+    FeWindow w{step, low - (forward ? 0.0 : jump), high + (forward ? jump : 0.0)};
+    if (w.start <= first) w.start = -kInf;
+    if (w.end >= last) w.end = kInf;
+    out.push_back(w);
+  }
+  if (out.size() == 1 && out.front().start == -kInf && out.front().end == kInf) return {};
+  return out;
+}
+
+// Move the FE run on to its next window: that window's line and constants, the state carried
+// over, the contact points located on it again.
+void move_window(const RunModel& m, RunData& d) {
+  const FeDynamics& from = fe_dynamics_now(m, d);
+  const FeWindow& w = m.fe_windows[++d.fe_window];
+  const FeLine& whole = *m.line->fe();
+  auto line = std::make_shared<const FeLine>(
+      fe_window(whole, w.start, w.end, whole.model.fe.moving_window_absorbing));
+  auto dynamics = std::make_shared<const FeDynamics>(make_fe_dynamics(
+      *line, m.integrator, m.schedule.time_step, m.snapshot_positions, m.support_positions));
+  FeData data = dynamics->carry_over(from, std::get<FeData>(d.line));
+  const double leading = m.schedule.leading_position(run_time(m, d));
+  const ContactLayout& cl = m.contacts;
+  for (int c = 0; c < cl.num_points(); ++c) {
+    dynamics->locate_now(data, c, leading - cl.offset[static_cast<size_t>(c)],
+                         d.scratch.reference_height(c));
+  }
+  d.line = std::move(data);
+  d.fe_window_line = std::move(line);
+  d.fe_window_dynamics = std::move(dynamics);
+  ++d.statistics.factorizations;
+}
+
 }  // namespace
 
 std::vector<MovingPantograph> make_pantographs(const std::vector<PantographSpec>& specs,
@@ -630,9 +696,6 @@ RunModel prepare_run(const CatenaryLine& line, std::vector<MovingPantograph> pan
   if (const ModalLine* modal = line.modal()) {
     m.dynamics = make_modal_dynamics(*modal, m.snapshot_positions, m.support_positions);
     line_state = std::get<ModalDynamics>(m.dynamics).state_size();
-  } else {
-    m.dynamics = make_fe_dynamics(*line.fe(), m.integrator, run.time_step, m.snapshot_positions,
-                                  m.support_positions);
   }
   ContactLayout& cl = m.contacts;
   if (const FeLine* fe = line.fe()) {
@@ -663,6 +726,19 @@ RunModel prepare_run(const CatenaryLine& line, std::vector<MovingPantograph> pan
   cl.first_point.push_back(cl.num_points());
   m.state_size = offset;
   m.pantograph_state_size = offset - line_state;
+  if (const FeLine* fe = line.fe()) {
+    // The FE constants: of the whole line, or of the first window of a moving window.
+    m.fe_windows = plan_fe_windows(m, *fe);
+    const FeLine* first = fe;
+    if (!m.fe_windows.empty()) {
+      const FeWindow& w = m.fe_windows.front();
+      m.fe_window_line = std::make_shared<const FeLine>(
+          fe_window(*fe, w.start, w.end, fe->model.fe.moving_window_absorbing));
+      first = m.fe_window_line.get();
+    }
+    m.dynamics = make_fe_dynamics(*first, m.integrator, run.time_step, m.snapshot_positions,
+                                  m.support_positions);
+  }
 
   // Actuators: the ones a controller drives, with their rate, delay, lag, saturation, sensor.
   const double dt = run.time_step;
@@ -782,7 +858,11 @@ void step(const RunModel& m, RunData& d) {
   if (const auto* modal = std::get_if<ModalDynamics>(&m.dynamics)) {
     step_explicit(m, *modal, d);
   } else {
-    step_implicit(m, std::get<FeDynamics>(m.dynamics), d);
+    if (d.fe_window + 1 < m.fe_windows.size() &&
+        d.step_index >= m.fe_windows[d.fe_window + 1].first_step) {
+      move_window(m, d);
+    }
+    step_implicit(m, fe_dynamics_now(m, d), d);
   }
 }
 

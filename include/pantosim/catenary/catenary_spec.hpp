@@ -260,6 +260,15 @@ struct FeSpec {
   /// (pinned) or "absorbing" (dashpots matched to each wire: the line continues without
   /// reflection).
   std::string line_ends = "anchored";
+  /// Moving window (docs/fe-model.md, "Moving window"): when moving_window_ahead (or _behind)
+  /// is > 0, a run integrates only the line from moving_window_behind behind its rearmost
+  /// contact point to moving_window_ahead ahead of its foremost; the rest stays at static
+  /// equilibrium. Each cut has an absorbing layer moving_window_absorbing long inside the
+  /// margin (dampers to ground rising to the wire's impedance), and the window moves on by half
+  /// a layer whenever a margin would fall short. 0 and 0: the whole line (the default).
+  double moving_window_ahead = 0.0;        ///< m, >= 0: clear line kept ahead of the pantographs
+  double moving_window_behind = 0.0;       ///< m, >= 0: clear line kept behind them
+  double moving_window_absorbing = 100.0;  ///< m, > 0: absorbing layer at each cut end
 };
 
 /// The spans from x = 0: either count x length, or a list of lengths (not both).
@@ -447,6 +456,12 @@ void visit_fields(V& v, FeSpec& f) {
   v.field("presag_m", f.presag, fe_only("contact-wire pre-sag at mid-span, m"));
   v.field("line_ends", f.line_ends,
           fe_only("wire ends at x = 0 and L: \"anchored\" or \"absorbing\""));
+  v.field("moving_window_ahead_m", f.moving_window_ahead,
+          fe_only("moving window: line kept ahead of the pantographs, m; 0 = whole line"));
+  v.field("moving_window_behind_m", f.moving_window_behind,
+          fe_only("moving window: line kept behind the pantographs, m"));
+  v.field("moving_window_absorbing_m", f.moving_window_absorbing,
+          fe_only("moving window: absorbing layer at each cut end, m"));
 }
 
 template <class V>

@@ -8,6 +8,7 @@
 
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "pantosim/catenary/catenary_model.hpp"
 #include "pantosim/catenary/fe_statics.hpp"
@@ -25,7 +26,22 @@ struct ModalLine {
 struct FeLine {
   FeModel model;      ///< mesh and assembled matrices
   FeStatics statics;  ///< form-found droppers and the static displacement
+  /// A window of a longer line (fe_window()): its first DOF in that line's numbering (its DOF
+  /// i is the line's first_dof + i) and each of its droppers' index there. 0 and empty for a
+  /// whole line.
+  int first_dof = 0;
+  std::vector<int> dropper_origin;
 };
+
+/// The part of an FE line between the cuts at x = start and x = end (m; -inf and +inf: no
+/// cut), for a run's moving window (docs/fe-model.md, "Moving window"). Its DOFs are those of
+/// the nodes strictly between the cuts, numbered as in `line`; the nodes on and beyond a cut
+/// are held at their static state (an element across a cut keeps its outer end fixed). The
+/// droppers with a DOF inside are kept, with their statics. Every w DOF within `absorbing` m
+/// of a cut gets a damper to ground of c = 30 Z h (1 - s / absorbing)^2 / absorbing, with Z =
+/// sqrt(T rho) the wire's impedance, h the node's share of the wire and s its distance from the
+/// cut: a wave crossing the layer to the cut and back is attenuated by e^-10.
+FeLine fe_window(const FeLine& line, double start, double end, double absorbing);
 
 /// A line built by either method. Read-only once built.
 struct CatenaryLine {

@@ -68,6 +68,9 @@ struct FeData {
   /// up, vp and rhs_base already hold the next step's predictors; a test that changes u, v or a
   /// between steps must clear it.
   bool predicted = false;
+  /// The next predict() makes K0 up, K0 vp (and M vp) exact, whatever the step (after the state
+  /// was set from outside, as carry_over() does).
+  bool products_stale = false;
   std::vector<unsigned char> slack;           ///< dropper states at the current time
   std::vector<unsigned char> factored_slack;  ///< states the solver's updates were made for
   std::vector<double> dropper_applied;        ///< N, slack correction (1+alpha) c_d in rhs_base now
@@ -173,6 +176,12 @@ struct FeDynamics {
                 std::span<const double> previous, RunStatistics& statistics) const;
   /// Initial accelerations consistent with the contact `forces` at t = 0: M a = sum F n.
   void start(FeData& d, std::span<const double> forces) const;
+  /// A moving window's step to the next window (docs/fe-model.md, "Moving window"): this
+  /// window's data with the state of `old`, a run on the window `from` of the same line. The
+  /// DOFs both windows share keep u, v, a and the HHT internal forces, the new ones start at
+  /// rest; the droppers both share keep their states. The contact points must then be located
+  /// again (locate_now()).
+  FeData carry_over(const FeDynamics& from, FeData& old) const;
 
   // ---- state ----
   /// m and m/s, displacement and velocity of stored DOF i now: u_i and v_i, or when the last

@@ -90,6 +90,14 @@ struct ContactLayout {
 /// The catenary method's part of a run model.
 using LineDynamics = std::variant<ModalDynamics, FeDynamics>;
 
+/// One position of an FE run's moving window (catenary.fe.window_*; docs/fe-model.md, "Moving
+/// window"): the part of the line it integrates and the step it is first used for.
+struct FeWindow {
+  long first_step = 0;  ///< the window is in use from the start of this step
+  double start = 0.0;   ///< m, its cut at the low end (-inf: none, the line's own end)
+  double end = 0.0;     ///< m, its cut at the high end (+inf: none)
+};
+
 /// How the run drives one pantograph's actuator (from its ControlSpec and the step).
 struct ActuatorPlan {
   bool active = false;       ///< a controller drives it
@@ -135,6 +143,10 @@ struct RunModel {
   bool surface_offsets = false;               ///< the line has surface irregularities
   bool stagger = false;                       ///< the line has a stagger (lateral histories)
   LineDynamics dynamics;                      ///< the catenary method's constants
+  /// FE moving window: the windows in the order the run uses them (empty: the whole line), and
+  /// the first one's line, which `dynamics` is then made from.
+  std::vector<FeWindow> fe_windows;
+  std::shared_ptr<const FeLine> fe_window_line;
 
   /// True when the method is integrated with the pantographs by RK4 (modal).
   bool is_explicit() const { return std::holds_alternative<ModalDynamics>(dynamics); }
@@ -178,9 +190,14 @@ struct RunData {
   std::vector<PantographInput> inputs;      ///< per pantograph, over the coming step
   std::vector<ActuatorState> actuators;     ///< per pantograph
   std::variant<ModalScratch, FeData> line;  ///< the catenary method's state and work space
-  RunScratch scratch;                       ///< the loop's work space
-  RunStatistics statistics;                 ///< counters
-  SimulationResult result;                  ///< filled as the run goes
+  /// FE moving window: the window in use (RunModel::fe_windows) and, from the second on, its
+  /// line and constants, made when the run reaches it.
+  size_t fe_window = 0;
+  std::shared_ptr<const FeLine> fe_window_line;
+  std::shared_ptr<const FeDynamics> fe_window_dynamics;
+  RunScratch scratch;        ///< the loop's work space
+  RunStatistics statistics;  ///< counters
+  SimulationResult result;   ///< filled as the run goes
 };
 
 /// Check `run` against the line and the pantographs (throws InputError naming the "run.*" or
@@ -207,7 +224,8 @@ inline bool run_done(const RunModel& model, const RunData& data) {
 }
 
 /// Advance one step and record the history samples and snapshots that fall on it. Does not
-/// allocate. Throws SimulationError if the state stops being finite.
+/// allocate, except where an FE moving window moves on (it makes the next window's constants).
+/// Throws SimulationError if the state stops being finite.
 void step(const RunModel& model, RunData& data);
 
 /// make_run_data(), then step() to the end; the result. `statistics`, if given, receives the
