@@ -11,6 +11,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 #include "pantosim/case/case.hpp"
 #include "pantosim/simulation/simulation.hpp"
@@ -79,13 +80,15 @@ BENCHMARK(BM_FeStep)
 void BM_FeCaseStep(benchmark::State& state) {
   const std::filesystem::path root(PANTOSIM_SOURCE_DIR);
   const int which = static_cast<int>(state.range(0));
-  const Case c = which == 0   ? read_case(root / "cases/standards/benchmark-2015-320.toml")
-                 : which == 1 ? read_case(root / "cases/standards/benchmark-2015-320.toml",
-                                          {{"catenary.fe.mass_matrix", "\"consistent\""}})
-                 : which == 2 ? read_case(root / "cases/examples/long-line-2km.toml")
-                              : read_case(root / "cases/examples/long-line-2km.toml",
-                                          {{"catenary.fe.moving_window_ahead_m", "0.0"},
-                                           {"catenary.fe.moving_window_behind_m", "0.0"}});
+  const std::filesystem::path standards = root / "cases/standards/benchmark-2015-320.toml";
+  const std::filesystem::path long_line = root / "cases/examples/long-line-2km.toml";
+  std::vector<Override> set;
+  if (which == 1) set.push_back({"catenary.fe.mass_matrix", "\"consistent\""});
+  if (which == 3) {
+    set.push_back({"catenary.fe.moving_window_ahead_m", "0.0"});
+    set.push_back({"catenary.fe.moving_window_behind_m", "0.0"});
+  }
+  const Case c = read_case(which < 2 ? standards : long_line, set);
   const CatenaryLine line = build_line(c.catenary);
   const RunModel model = prepare_run(line, c.pantographs, c.run);
   RunData data = make_run_data(model);
@@ -116,6 +119,33 @@ BENCHMARK(BM_FeCaseStep)
     ->Arg(3)
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(3.0);
+
+// One move of the 2 km example's moving window, as the run makes it: the next window's line
+// (fe_window()), its constants (make_fe_dynamics(): the iteration matrix factorised) and its
+// data with the state carried over (FeDynamics::carry_over()). The window of the run's middle.
+void BM_FeWindowMove(benchmark::State& state) {
+  const std::filesystem::path root(PANTOSIM_SOURCE_DIR);
+  const Case c = read_case(root / "cases/examples/long-line-2km.toml");
+  const CatenaryLine line = build_line(c.catenary);
+  const RunModel model = prepare_run(line, c.pantographs, c.run);
+  const FeDynamics& first = std::get<FeDynamics>(model.dynamics);
+  FeData from = first.make_data(model.contacts.num_points(), model.contacts.slot);
+  const FeWindow& w = model.fe_windows[model.fe_windows.size() / 2];
+  const double layer = c.catenary.fe.moving_window_absorbing;
+  long dofs = 0;
+  for (auto _ : state) {
+    const FeLine next = fe_window(*line.fe(), w.start, w.end, layer);
+    const FeDynamics dynamics = make_fe_dynamics(next, model.integrator, model.schedule.time_step,
+                                                 model.snapshot_positions, model.support_positions);
+    FeData carried = dynamics.carry_over(first, from);
+    benchmark::DoNotOptimize(carried.u.data());
+    dofs = next.model.num_dofs;
+  }
+  state.counters["dofs"] = static_cast<double>(dofs);
+  state.counters["moves"] = static_cast<double>(model.fe_windows.size() - 1);
+  state.counters["steps"] = static_cast<double>(model.schedule.num_steps);
+}
+BENCHMARK(BM_FeWindowMove)->Unit(benchmark::kMillisecond);
 
 // One full solve with the step's iteration matrix (10 spans): Arg -1 the one-sided BandedLdlt,
 // Arg k the partitioned BandedPartitionedLdlt with SIMD variant k of available_simd_variants()

@@ -89,3 +89,29 @@ def test_monte_carlo_spread_over_seeds(proto1: Path, tmp_path: Path) -> None:
     assert len(set(stds)) == 5  # every seed a different line
     frame = sweep.spread_dataframe("catenary.irregularities[0].seed")
     assert list(frame.columns[:3]) == ["pantograph", "statistic", "n"]
+
+
+def test_moving_window_runs_from_python_as_from_the_command_line(cases_dir: Path, cli: str) -> None:
+    # The 2 km example's moving window on 18 spans: the same statistics as `pantosim run`, and the
+    # window (FeSpec.moving_window_*) settable on the spec itself.
+    case_file = cases_dir / "examples" / "long-line-2km.toml"
+    set_ = {"catenary.spans.count": 18, "run.end_m": 990.0, "run.window.x_min_m": 385.0,
+            "run.window.x_max_m": 605.0}
+    case = pantosim.read_case(case_file, set_)
+    assert case.catenary.fe.moving_window_ahead == 350.0
+    assert case.catenary.fe.moving_window_behind == 250.0
+    assert case.catenary.fe.moving_window_absorbing == 100.0
+    windowed = pantosim.run_case(case)
+    assert windowed.run_statistics.factorizations > 9  # the window moved
+    args = [cli, "run", str(case_file), "--json"]
+    for key, value in set_.items():
+        args += ["--set", f"{key}={value}"]
+    out = json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout)
+    for s, p in zip(windowed.statistics, out["pantographs"]):
+        assert s.max_n == p["contact"]["max_n"] and s.std_n == p["contact"]["std_n"]
+    case.catenary.fe.moving_window_ahead = 0.0
+    case.catenary.fe.moving_window_behind = 0.0
+    whole = pantosim.run_case(case)
+    assert whole.run_statistics.factorizations == 1
+    for w, s in zip(whole.statistics, windowed.statistics):
+        assert abs(s.std_n - w.std_n) <= 0.01 * w.std_n

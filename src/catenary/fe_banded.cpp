@@ -30,6 +30,22 @@ void BandedMatrix::add(int i, int j, double value) {
   }
 }
 
+BandedMatrix BandedMatrix::block(int first, int count) const {
+  BandedMatrix out(count, b_);
+  const size_t b = static_cast<size_t>(b_);
+  const size_t f = static_cast<size_t>(first);
+  const size_t c = static_cast<size_t>(count);
+  std::copy(diag_.begin() + static_cast<std::ptrdiff_t>(f),
+            diag_.begin() + static_cast<std::ptrdiff_t>(f + c), out.diag_.begin());
+  std::copy(lower_.begin() + static_cast<std::ptrdiff_t>(f * b),
+            lower_.begin() + static_cast<std::ptrdiff_t>((f + c) * b), out.lower_.begin());
+  // Row r of the block starts at column first + r - b: its entries left of `first` are outside.
+  for (size_t r = 0; r < std::min(b, c); ++r) {
+    for (size_t t = 0; t < b - r; ++t) out.lower_[r * b + t] = 0.0;
+  }
+  return out;
+}
+
 void BandedMatrix::add_scaled(const BandedMatrix& other, double s) {
   for (size_t i = 0; i < diag_.size(); ++i) diag_[i] += s * other.diag_[i];
   for (size_t i = 0; i < lower_.size(); ++i) lower_[i] += s * other.lower_[i];
@@ -188,8 +204,8 @@ bool BandedLdlt::factor(const BandedMatrix& a) {
       const int basej = j - b;
       const int k0 = std::max(base + t0, basej);
       for (int k = k0; k < j; ++k) s -= t[k - base] * rowj[k - basej];
-      t[p] = s;           // L(i, j) d_j
-      row[p] = s / d[j];  // L(i, j)
+      t[p] = s;                                        // L(i, j) d_j
+      row[p] = s * inv_diag_[static_cast<size_t>(j)];  // L(i, j)
     }
     double di = a.diagonal(i);
     for (int p = t0; p < b; ++p) di -= t[p] * row[p];
@@ -437,14 +453,18 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
   for (int j = 0; j < P; ++j) {
     const int start = start_[static_cast<size_t>(j)];
     const int count = count_[static_cast<size_t>(j)];
-    block_matrix_ = BandedMatrix(m, b);
-    for (int r = 0; r < m; ++r) {
-      if (r >= count) {
-        block_matrix_.add(r, r, 1.0);
-        continue;
+    // The interior's block of A, padded to m rows with the identity.
+    block_matrix_ = count == m ? a.block(start, m) : BandedMatrix(m, b);
+    if (count < m) {
+      const BandedMatrix part = a.block(start, count);
+      for (int r = 0; r < m; ++r) {
+        if (r >= count) {
+          block_matrix_.add(r, r, 1.0);
+          continue;
+        }
+        block_matrix_.add(r, r, part.diagonal(r));
+        for (int c = std::max(0, r - b); c < r; ++c) block_matrix_.add(r, c, part(r, c));
       }
-      block_matrix_.add(r, r, a(start + r, start + r));
-      for (int c = std::max(0, r - b); c < r; ++c) block_matrix_.add(r, c, a(start + r, start + c));
     }
     if (!block_factor_.factor(block_matrix_)) return false;
     for (int r = 0; r < m; ++r) {

@@ -17,15 +17,17 @@ constexpr double kCutTolerance = 1e-9;  // m: a node this close to a cut is on i
 // Strength of the absorbing layer: the integral of c / (2 Z) over the layer, there and back,
 // is 2 * (kLayerStrength / 3) / 2 = 10 for the profile (1 - s / L)^2.
 constexpr double kLayerStrength = 30.0;
+// m: spacing of the layer's dashpots, well below the shortest wave a catenary run resolves (about
+// 6 m: 20 Hz at 120 m/s).
+constexpr double kLayerSpacing = 1.0;
 
 }  // namespace
 
 FeLine fe_window(const FeLine& line, double start, double end, double absorbing) {
   const FeModel& full = line.model;
   const std::vector<double>& position = full.dof_position;
-  const int i0 =
-      static_cast<int>(std::upper_bound(position.begin(), position.end(), start + kCutTolerance) -
-                       position.begin());
+  const int i0 = static_cast<int>(
+      std::upper_bound(position.begin(), position.end(), start + kCutTolerance) - position.begin());
   const int i1 = std::max(
       i0, static_cast<int>(std::lower_bound(position.begin(), position.end(), end - kCutTolerance) -
                            position.begin()));
@@ -76,16 +78,8 @@ FeLine fe_window(const FeLine& line, double start, double end, double absorbing)
   }
 
   // The matrices: the block of the free DOFs (the held ones enter no equation of the run).
-  m.wire_stiffness = BandedMatrix(n, b);
-  m.wire_mass = BandedMatrix(n, b);
-  for (int i = i0; i < i1; ++i) {
-    for (int j = std::max(i0, i - b); j <= i; ++j) {
-      const double k = full.wire_stiffness(i, j);
-      const double mass = full.wire_mass(i, j);
-      if (k != 0.0) m.wire_stiffness.add(i - i0, j - i0, k);
-      if (mass != 0.0) m.wire_mass.add(i - i0, j - i0, mass);
-    }
-  }
+  m.wire_stiffness = full.wire_stiffness.block(i0, n);
+  m.wire_mass = full.wire_mass.block(i0, n);
   m.gravity_load = full.gravity_load.segment(i0, n);
   m.dof_position.assign(position.begin() + i0, position.begin() + i1);
   m.dof_wire.assign(full.dof_wire.begin() + i0, full.dof_wire.begin() + i1);
@@ -98,14 +92,19 @@ FeLine fe_window(const FeLine& line, double start, double end, double absorbing)
   st.iterations = full_st.iterations;
   st.num_slack = full_st.num_slack;
 
-  // The absorbing layers at the cuts that fall inside the line.
+  // The absorbing layers at the cuts that fall inside the line. Each node's share of the layer's
+  // damping is gathered into dashpots about kLayerSpacing apart (the sum is unchanged): a
+  // dashpot on every node would cost the step a scattered access per node.
   const bool cut_start = i0 > 0;
   const bool cut_end = i1 < full.num_dofs;
   for (size_t w = 0; w < m.wires.size(); ++w) {
     const FeWireMesh& wire = m.wires[w];
     const WireSpec& spec = m.catenary.wires[w];
-    const double impedance = std::sqrt(spec.tension * spec.linear_density);
+    const double strength =
+        kLayerStrength * std::sqrt(spec.tension * spec.linear_density) / absorbing;
     const size_t nodes = wire.x.size();
+    double gathered = 0.0;  // N s/m not yet placed
+    double from = 0.0;      // m, where it began
     for (size_t k = 0; k < nodes; ++k) {
       const int dof = wire.w_dof[k];
       if (dof < 0) continue;
@@ -116,10 +115,17 @@ FeLine fe_window(const FeLine& line, double start, double end, double absorbing)
       if (!(s < absorbing)) continue;
       const double left = k > 0 ? wire.x[k - 1] : x;
       const double right = k + 1 < nodes ? wire.x[k + 1] : x;
-      const double share = 0.5 * (right - left);
       const double ramp = 1.0 - s / absorbing;
-      m.dampers.push_back({static_cast<int>(w), x, dof,
-                           kLayerStrength * impedance * share * ramp * ramp / absorbing});
+      if (gathered == 0.0) from = x;
+      gathered += strength * 0.5 * (right - left) * ramp * ramp;
+      // Place the dashpot here once it holds kLayerSpacing of wire, or where the layer ends.
+      const bool last = k + 1 == nodes || wire.w_dof[k + 1] < 0 ||
+                        !((cut_start && wire.x[k + 1] - start < absorbing) ||
+                          (cut_end && end - wire.x[k + 1] < absorbing));
+      if (x - from + 0.5 * (right - left) >= kLayerSpacing || last) {
+        m.dampers.push_back({static_cast<int>(w), x, dof, gathered});
+        gathered = 0.0;
+      }
     }
   }
   std::stable_sort(m.dampers.begin(), m.dampers.end(),

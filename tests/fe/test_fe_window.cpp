@@ -64,9 +64,8 @@ TEST(MovingWindow, ACutHoldsTheNodesOnAndBeyondItAndKeepsTheBlockBetween) {
   const double end = 247.5;    // mid-span
   const FeLine w = fe_window(whole, start, end, 50.0);
   const std::vector<double>& x = whole.model.dof_position;
-  const long inside = std::count_if(x.begin(), x.end(), [&](double p) {
-    return p > start + 1e-6 && p < end - 1e-6;
-  });
+  const long inside = std::count_if(x.begin(), x.end(),
+                                    [&](double p) { return p > start + 1e-6 && p < end - 1e-6; });
   ASSERT_EQ(w.model.num_dofs, inside);
   for (int i = 0; i < w.model.num_dofs; ++i) {
     EXPECT_EQ(w.model.dof_position[static_cast<size_t>(i)],

@@ -149,6 +149,15 @@ inline RandomCase random_case(std::mt19937& rng, const RandomCaseOptions& option
         default:
           break;  // undamped
       }
+      // A moving window on a third of the damped lines (its layers dissipate: not with the
+      // energy check), short enough to cut and move on these lines.
+      if (integer(rng, 0, 2) == 0) {
+        const double layer = uniform(rng, 5.0, 20.0);
+        t += fmt::format(
+            "moving_window_absorbing_m = {}\nmoving_window_ahead_m = {}\n"
+            "moving_window_behind_m = {}\n",
+            num(layer), num(layer * uniform(rng, 1.05, 3.0)), num(layer * uniform(rng, 1.05, 3.0)));
+      }
     } else {
       t += "gravity_m_s2 = 0.0\n";  // the energy check has no gravity potential
     }

@@ -59,6 +59,8 @@ class BandedMatrix {
   void multiply(const double* x, double* y) const;
   /// this += s * other (same size and bandwidth).
   void add_scaled(const BandedMatrix& other, double s);
+  /// The diagonal block of rows and columns [first, first + count) (same bandwidth).
+  BandedMatrix block(int first, int count) const;
 
   const std::vector<double>& diagonal_entries() const { return diag_; }
   const std::vector<double>& lower_entries() const { return lower_; }

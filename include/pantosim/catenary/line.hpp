@@ -40,7 +40,8 @@ struct FeLine {
 /// droppers with a DOF inside are kept, with their statics. Every w DOF within `absorbing` m
 /// of a cut gets a damper to ground of c = 30 Z h (1 - s / absorbing)^2 / absorbing, with Z =
 /// sqrt(T rho) the wire's impedance, h the node's share of the wire and s its distance from the
-/// cut: a wave crossing the layer to the cut and back is attenuated by e^-10.
+/// cut (gathered into one dashpot per metre of wire): a wave crossing the layer to the cut and
+/// back is attenuated by e^-10.
 FeLine fe_window(const FeLine& line, double start, double end, double absorbing);
 
 /// A line built by either method. Read-only once built.
