@@ -445,6 +445,11 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
   };
   std::vector<Spike> spikes;
   std::vector<double> spike_work(static_cast<size_t>(m), 0.0);
+  std::vector<double> local_work(static_cast<size_t>(m), 0.0);  // zero between local solves
+  std::vector<int> spike_index;
+  std::vector<double> spike_value;
+  int written_first = 0;
+  int written_last = -1;  // the range of spike_work the last local solve wrote
   for (int s = 0; s < ns; ++s) {
     for (int r = 0; r < ns; ++r) {
       if (s / b == r / b) schur_[static_cast<size_t>(s) * ns + r] = a(sep_row(s), sep_row(r));
@@ -486,11 +491,20 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
     };
     for (int s = s_lo; s < s_hi; ++s) {
       const int g = sep_row(s);
-      std::fill(spike_work.begin(), spike_work.end(), 0.0);
+      // The spike decays fast away from its separator: a local solve, truncated at a
+      // fraction of kSpikeTolerance of its peak, leaves out only what the cut below drops.
+      for (int r = written_first; r <= written_last; ++r) spike_work[static_cast<size_t>(r)] = 0.0;
+      spike_index.clear();
+      spike_value.clear();
       for (int r = std::max(0, g - b - start); r < std::min(count, g + b + 1 - start); ++r) {
-        spike_work[static_cast<size_t>(r)] = coupling(r, s);
+        const double v = coupling(r, s);
+        if (v == 0.0) continue;
+        spike_index.push_back(r);
+        spike_value.push_back(v);
       }
-      block_factor_.solve(spike_work.data());
+      block_factor_.solve_local(spike_index.data(), spike_value.data(),
+                                static_cast<int>(spike_index.size()), kSpikeTolerance / 64.0,
+                                spike_work.data(), local_work.data(), written_first, written_last);
       // Schur complement: S(t, s) -= A(I_j, g_t)^T G_s, over the rows where A(I_j, g_t) != 0.
       for (int t = s_lo; t < s_hi; ++t) {
         const int gt = sep_row(t);
