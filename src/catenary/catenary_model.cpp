@@ -701,11 +701,23 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
     fail("catenary.fe.presag_m", format_value(f.presag), "must be a finite number");
   require_non_negative("catenary.fe.moving_window_ahead_m", f.moving_window_ahead);
   require_non_negative("catenary.fe.moving_window_behind_m", f.moving_window_behind);
-  if (!(std::isfinite(f.moving_window_absorbing) && f.moving_window_absorbing > 0.0)) {
+  if (!(std::isfinite(f.moving_window_absorbing) && f.moving_window_absorbing >= 1.0)) {
     fail("catenary.fe.moving_window_absorbing_m", format_value(f.moving_window_absorbing),
-         "must be a length > 0 m (e.g. 100)");
+         "must be a length of at least 1 m (e.g. 100; a layer must be longer than the waves it "
+         "absorbs, and the window moves on by half of it)");
   }
   if (f.moving_window_ahead > 0.0 || f.moving_window_behind > 0.0) {
+    for (const WireSpec& w : spec.wires) {
+      if (w.tension > 0.0) continue;
+      fail(f.moving_window_ahead > 0.0 ? "catenary.fe.moving_window_ahead_m"
+                                       : "catenary.fe.moving_window_behind_m",
+           format_value(f.moving_window_ahead > 0.0 ? f.moving_window_ahead
+                                                    : f.moving_window_behind),
+           fmt::format("a moving window needs every wire under tension (its absorbing layers "
+                       "are matched to sqrt(T rho)); wire \"{}\" has none (a conductor rail: "
+                       "integrate the whole line)",
+                       w.name));
+    }
     for (const auto& [key, margin] :
          {std::pair{"catenary.fe.moving_window_ahead_m", f.moving_window_ahead},
           std::pair{"catenary.fe.moving_window_behind_m", f.moving_window_behind}}) {

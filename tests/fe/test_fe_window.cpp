@@ -176,6 +176,22 @@ TEST(MovingWindow, MarginsShorterThanTheLayerAreRefusedByName) {
             "catenary.fe.moving_window_ahead_m");
 }
 
+TEST(MovingWindow, AConductorRailIsRefusedNamingTheWire) {
+  std::string message = "no error";
+  try {
+    build_case_line(read_case(test::kCases + "examples/conductor-rail.toml",
+                              {{"catenary.fe.moving_window_ahead_m", "200"},
+                               {"catenary.fe.moving_window_behind_m", "200"}}));
+  } catch (const InputError& e) {
+    message = e.what();
+    EXPECT_EQ(e.key(), "catenary.fe.moving_window_ahead_m");
+  }
+  EXPECT_NE(message.find("a moving window needs every wire under tension (its absorbing layers "
+                         "are matched to sqrt(T rho)); wire \""),
+            std::string::npos)
+      << message;
+}
+
 TEST(MovingWindow, IsAnFeKeyThatTheModalMethodRefuses) {
   const std::string key = test::key_of([] {
     build_case_line(read_case(test::kCases + "thesis/proto1-200.toml",

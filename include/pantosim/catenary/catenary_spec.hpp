@@ -268,7 +268,7 @@ struct FeSpec {
   /// a layer whenever a margin would fall short. 0 and 0: the whole line (the default).
   double moving_window_ahead = 0.0;        ///< m, >= 0: clear line kept ahead of the pantographs
   double moving_window_behind = 0.0;       ///< m, >= 0: clear line kept behind them
-  double moving_window_absorbing = 100.0;  ///< m, > 0: absorbing layer at each cut end
+  double moving_window_absorbing = 100.0;  ///< m, >= 1: absorbing layer at each cut end
 };
 
 /// The spans from x = 0: either count x length, or a list of lengths (not both).
