@@ -592,11 +592,11 @@ const FeDynamics& fe_dynamics_now(const RunModel& m, const RunData& d) {
 }
 
 // The windows of an FE run's moving window (docs/fe-model.md, "Moving window"): each keeps
-// moving_window_behind_m behind the rear contact point and moving_window_ahead_m ahead of the front one over
-// every step it serves; a new one starts when a step would leave either margin short, reaching
-// half an absorbing layer further in the direction of travel (so its cut behind lies in the
-// middle of the last window's layer, where the wire has been damped). Empty when the line
-// needs no cut.
+// moving_window_behind_m behind the rearmost contact point and moving_window_ahead_m ahead of
+// the foremost over every step it serves; a new one starts when a step would leave either
+// margin short, reaching half an absorbing layer further in the direction of travel (so its cut
+// behind lies in the middle of the last window's layer, where the wire has been damped). Empty
+// when the line needs no cut.
 std::vector<FeWindow> plan_fe_windows(const RunModel& m, const FeLine& line) {
   const FeSpec& fe = line.model.fe;
   if (!(fe.moving_window_ahead > 0.0 || fe.moving_window_behind > 0.0) || line.model.num_dofs == 0)
