@@ -291,6 +291,18 @@ void print_summary(const Case& c, const CaseResult& r) {
   print_field(0, "run",
               fmt::format("{} s steps, {} ({} steps)", format_value(r.simulation.time_step),
                           seconds(r.simulation.duration), r.simulation.num_steps));
+  if (const FeLine* fe = r.line.fe(); fe != nullptr && (fe->model.fe.moving_window_ahead > 0.0 ||
+                                                        fe->model.fe.moving_window_behind > 0.0)) {
+    const FeSpec& f = fe->model.fe;
+    print_field(
+        0, "moving window",
+        fmt::format(
+            "{} m ahead, {} m behind, {} m absorbing layers; {} (off the window "
+            "the wire is at rest)",
+            format_value(f.moving_window_ahead), format_value(f.moving_window_behind),
+            format_value(f.moving_window_absorbing),
+            plural(static_cast<int>(std::max(0L, r.run_statistics.factorizations - 1)), "move")));
+  }
   for (std::size_t i = 0; i < r.simulation.pantographs.size(); ++i) {
     const PantographHistory& h = r.simulation.pantographs[i];
     print_field(0, "pantograph", h.name.empty() ? fmt::format("pantographs[{}]", i) : h.name);

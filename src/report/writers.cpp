@@ -539,6 +539,18 @@ std::string sweep_csv(const std::vector<Vary>& vary, const std::vector<SweepPoin
 
 // ---- JSON -----------------------------------------------------------------------------------
 
+// The FE moving window a run used (docs/fe-model.md, "Moving window"), or null.
+json moving_window_json(const CaseResult& result) {
+  const FeLine* fe = result.line.fe();
+  if (fe == nullptr ||
+      !(fe->model.fe.moving_window_ahead > 0.0 || fe->model.fe.moving_window_behind > 0.0))
+    return json(nullptr);
+  return json{{"ahead_m", fe->model.fe.moving_window_ahead},
+              {"behind_m", fe->model.fe.moving_window_behind},
+              {"absorbing_m", fe->model.fe.moving_window_absorbing},
+              {"moves", std::max(0L, result.run_statistics.factorizations - 1)}};
+}
+
 std::string summary_json(const Case& c, const CaseResult& result) {
   const CatenaryModel& model = result.model();
   const ModalBasis* modes = result.modes();
@@ -628,7 +640,8 @@ std::string summary_json(const Case& c, const CaseResult& result) {
              {"speed_m_s", c.run.speed},
              {"time_step_s", sim.time_step},
              {"duration_s", sim.duration},
-             {"num_steps", sim.num_steps}}},
+             {"num_steps", sim.num_steps},
+             {"fe_moving_window", moving_window_json(result)}}},
            {"pantographs", std::move(pantographs)},
            {"contact",
             result.statistics.empty() ? json(nullptr) : contact_json(result.statistics.front())},

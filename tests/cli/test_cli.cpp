@@ -82,6 +82,30 @@ void expect_one_error_line(const Output& o) {
 
 // ---- run -------------------------------------------------------------------------------------
 
+TEST_F(Cli, RunNamesTheMovingWindowInItsSummary) {
+  // The 2 km example's window over 300 m of an 18-span line: it moves on a few times.
+  const std::string args = "run " +
+                           shell_quote(pantosim::test::kCases + "examples/long-line-2km.toml") +
+                           " --set catenary.spans.count=18 --set run.end_m=300" +
+                           " --set run.window.x_min_m=100 --set run.window.x_max_m=200";
+  const Output text = pantosim(args);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  const json j = json::parse(pantosim(args + " --json").out);
+  const json& window = j.at("run").at("fe_moving_window");
+  const long moves = window.at("moves").get<long>();
+  EXPECT_GT(moves, 2);
+  EXPECT_NE(text.out.find(fmt::format("moving window      350 m ahead, 250 m behind, 100 m "
+                                      "absorbing layers; {} moves (off the window the wire is "
+                                      "at rest)\n",
+                                      moves)),
+            std::string::npos)
+      << text.out;
+  EXPECT_TRUE(
+      json::parse(
+          pantosim("run " + shell_quote(kProto1) + " --json").out)["run"]["fe_moving_window"]
+          .is_null());
+}
+
 TEST_F(Cli, RunJsonHasTheSummaryKeys) {
   const Output o = pantosim("run " + shell_quote(kProto1) + " --json");
   ASSERT_EQ(o.exit_code, 0) << o.err;

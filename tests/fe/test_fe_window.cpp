@@ -3,6 +3,7 @@
 // integral, and a windowed run against the same run on the whole line.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "pantosim/case/case.hpp"
 #include "pantosim/catenary/line.hpp"
 #include "pantosim/error.hpp"
+#include "pantosim/report/writers.hpp"
 #include "pantosim/study/run_case.hpp"
 #include "support/errors.hpp"
 #include "support/source_tree.hpp"
@@ -134,6 +136,17 @@ TEST(MovingWindow, ARunMatchesTheWholeLineWithinOnePercentOfSigma) {
   const CaseResult windowed = run_case(window_case(kWindowRunSpans, false));
   EXPECT_EQ(whole.run_statistics.factorizations, 1);
   EXPECT_GT(windowed.run_statistics.factorizations, kWindowRunSpans / 2);
+  // The summary names the window and its moves.
+  const nlohmann::json summary =
+      nlohmann::json::parse(summary_json(window_case(kWindowRunSpans, false), windowed));
+  const nlohmann::json& window = summary["run"]["fe_moving_window"];
+  EXPECT_EQ(window["ahead_m"], 350.0);
+  EXPECT_EQ(window["behind_m"], 250.0);
+  EXPECT_EQ(window["absorbing_m"], 100.0);
+  EXPECT_EQ(window["moves"], windowed.run_statistics.factorizations - 1);
+  EXPECT_TRUE(nlohmann::json::parse(summary_json(window_case(kWindowRunSpans, true),
+                                                 whole))["run"]["fe_moving_window"]
+                  .is_null());
   ASSERT_EQ(whole.statistics.size(), 2u);
   ASSERT_EQ(windowed.statistics.size(), 2u);
   for (size_t p = 0; p < 2; ++p) {
