@@ -291,8 +291,7 @@ void print_summary(const Case& c, const CaseResult& r) {
   print_field(0, "run",
               fmt::format("{} s steps, {} ({} steps)", format_value(r.simulation.time_step),
                           seconds(r.simulation.duration), r.simulation.num_steps));
-  if (const FeLine* fe = r.line.fe(); fe != nullptr && (fe->model.fe.moving_window_ahead > 0.0 ||
-                                                        fe->model.fe.moving_window_behind > 0.0)) {
+  if (const FeLine* fe = r.line.fe(); fe != nullptr && fe->model.fe.uses_moving_window()) {
     const FeSpec& f = fe->model.fe;
     print_field(
         0, "moving window",

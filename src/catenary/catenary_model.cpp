@@ -706,7 +706,7 @@ CatenaryModel build_catenary(const CatenarySpec& spec) {
          "must be a length of at least 1 m (e.g. 100; a layer must be longer than the waves it "
          "absorbs, and the window moves on by half of it)");
   }
-  if (f.moving_window_ahead > 0.0 || f.moving_window_behind > 0.0) {
+  if (f.uses_moving_window()) {
     for (const WireSpec& w : spec.wires) {
       if (w.tension > 0.0) continue;
       fail(f.moving_window_ahead > 0.0 ? "catenary.fe.moving_window_ahead_m"

@@ -542,9 +542,7 @@ std::string sweep_csv(const std::vector<Vary>& vary, const std::vector<SweepPoin
 // The FE moving window a run used (docs/fe-model.md, "Moving window"), or null.
 json moving_window_json(const CaseResult& result) {
   const FeLine* fe = result.line.fe();
-  if (fe == nullptr ||
-      !(fe->model.fe.moving_window_ahead > 0.0 || fe->model.fe.moving_window_behind > 0.0))
-    return json(nullptr);
+  if (fe == nullptr || !fe->model.fe.uses_moving_window()) return json(nullptr);
   return json{{"ahead_m", fe->model.fe.moving_window_ahead},
               {"behind_m", fe->model.fe.moving_window_behind},
               {"absorbing_m", fe->model.fe.moving_window_absorbing},

@@ -599,8 +599,7 @@ const FeDynamics& fe_dynamics_now(const RunModel& m, const RunData& d) {
 // when the line needs no cut.
 std::vector<FeWindow> plan_fe_windows(const RunModel& m, const FeLine& line) {
   const FeSpec& fe = line.model.fe;
-  if (!(fe.moving_window_ahead > 0.0 || fe.moving_window_behind > 0.0) || line.model.num_dofs == 0)
-    return {};
+  if (!fe.uses_moving_window() || line.model.num_dofs == 0) return {};
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double first = line.model.dof_position.front();
   const double last = line.model.dof_position.back();

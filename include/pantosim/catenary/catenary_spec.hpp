@@ -269,6 +269,11 @@ struct FeSpec {
   double moving_window_ahead = 0.0;        ///< m, >= 0: clear line kept ahead of the pantographs
   double moving_window_behind = 0.0;       ///< m, >= 0: clear line kept behind them
   double moving_window_absorbing = 100.0;  ///< m, >= 1: absorbing layer at each cut end
+
+  /// True when a run on this line uses a moving window (either margin > 0).
+  bool uses_moving_window() const {
+    return moving_window_ahead > 0.0 || moving_window_behind > 0.0;
+  }
 };
 
 /// The spans from x = 0: either count x length, or a list of lengths (not both).
