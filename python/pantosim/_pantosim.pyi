@@ -910,6 +910,7 @@ class RunStatistics:
     solves: int
     dropper_iterations: int
     newton_iterations: int
+    contact_jacobians: int
     unconverged_steps: int
     max_slack: int
 

@@ -560,11 +560,12 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
       }
     }
   }
-  // Dense Cholesky of the Schur complement (lower triangle, row-major).
+  // Cholesky of the Schur complement (lower triangle, row-major; block tridiagonal, so the
+  // factor is block bidiagonal and each row starts at the block before its own).
   for (int s = 0; s < ns; ++s) {
-    for (int r = 0; r <= s; ++r) {
+    for (int r = std::max(0, (s / b - 1) * b); r <= s; ++r) {
       double v = schur_[static_cast<size_t>(s) * ns + r];
-      for (int t = 0; t < r; ++t)
+      for (int t = std::max(0, (s / b - 1) * b); t < r; ++t)
         v -= schur_[static_cast<size_t>(s) * ns + t] * schur_[static_cast<size_t>(r) * ns + t];
       if (r == s) {
         if (!(v > 0.0) || !std::isfinite(v)) return false;
@@ -649,18 +650,22 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x) const {
     }
     sx[s] = v;
   }
-  // The Cholesky factor L by rows for the forward pass, L^T by rows for the backward one.
+  // The Cholesky factor L by rows for the forward pass, L^T by rows for the backward one. The
+  // Schur complement is block tridiagonal (block j's spikes couple separators j - 1 and j), so
+  // L is block bidiagonal: row s has no entries left of the block before its own.
   const double* l = schur_.data();
   const double* lt = schur_t_.data();
   const double* inv = schur_inv_diag_.data();
   for (int s = 0; s < ns; ++s) {
     double v = sx[s];
-    for (int t = 0; t < s; ++t) v -= l[static_cast<size_t>(s) * ns + t] * sx[t];
+    for (int t = std::max(0, (s / b - 1) * b); t < s; ++t)
+      v -= l[static_cast<size_t>(s) * ns + t] * sx[t];
     sx[s] = v * inv[s];
   }
   for (int s = ns - 1; s >= 0; --s) {
     double v = sx[s];
-    for (int t = s + 1; t < ns; ++t) v -= lt[static_cast<size_t>(s) * ns + t] * sx[t];
+    const int end = std::min(ns, (s / b + 2) * b);
+    for (int t = s + 1; t < end; ++t) v -= lt[static_cast<size_t>(s) * ns + t] * sx[t];
     sx[s] = v * inv[s];
   }
   for (int s = 0; s < ns; ++s) xs[s] = sx[s];

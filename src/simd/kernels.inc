@@ -277,7 +277,11 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0,
 // correct_loop, then at once the next step's predict_loop on the new state (one pass over
 // memory instead of two). With a consistent mass, M a1 is in `m` and M vp is advanced in `mv`
 // by vp1 = vp0 + dt a1. The caller adds the sparse changes of r made after the corrector to
-// base.
+// base. The new predictors come straight from the old ones, up1 = up0 + dt vp0 + c_up a1 and
+// vp1 = vp0 + c_vp a1 (u1 = up0 + bu a1 and v1 = vp0 + gv a1 in up1 = u1 + dt v1 + cu a1 and
+// vp1 = v1 + cvel a1: the weights of the K0 recursion), with fewer operations than through
+// u1 and v1. The returned sum of the up1 is finite if and only if every u1 and v1 is: each is
+// finite exactly when up0, vp0 and a1 are, and so is up1 (short of an overflow).
 template <bool kLumped>
 inline double correct_predict_at(int k, const StepPass& c, const double* __restrict a0,
                                  double* __restrict up, double* __restrict vp,
@@ -287,8 +291,6 @@ inline double correct_predict_at(int k, const StepPass& c, const double* __restr
   const double a1 = a0[k];
   const double ma1 = kLumped ? m[k] * a1 : m[k];
   const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
-  const double uk = up[k] + c.bu * a1;
-  const double vk = vp[k] + c.gv * a1;
   const double kvk = kv[k];
   const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
   const double kvn = kvk + c.c_vp * ka;
@@ -297,8 +299,10 @@ inline double correct_predict_at(int k, const StepPass& c, const double* __restr
   const double rk = (c.al * r[k] - ma1) * c.inv_1pal;
   r[k] = rk;
   // Next step's predictors.
-  const double vpk = vk + c.cvel * a1;
-  up[k] = uk + c.dt * vk + c.cu * a1;
+  const double vp0 = vp[k];
+  const double upk = up[k] + c.dt * vp0 + c.c_up * a1;
+  const double vpk = vp0 + c.c_vp * a1;
+  up[k] = upk;
   vp[k] = vpk;
   double mvp;
   if constexpr (kLumped) {
@@ -308,7 +312,7 @@ inline double correct_predict_at(int k, const StepPass& c, const double* __restr
     mv[k] = mvp;
   }
   base[k] = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * mvp);
-  return 0.0 * uk + 0.0 * vk;
+  return upk;
 }
 
 template <bool kLumped>

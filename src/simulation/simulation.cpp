@@ -387,15 +387,30 @@ void step_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) {
 /// force of every contact point]:
 ///   R_x = x - x0 - dt/2 (rate0 + f(x, F)),  R_F = F - contact_force(x, height(F), velocity(F)),
 /// with the wire at the contact points affine in the forces through the compliance.
+/// The contact law's force at contact point c of pantograph `panto` (its states `state`) for
+/// the unknowns z: the wire there is affine in the forces through the compliance.
+double law_force(const RunModel& m, const FeDynamics& line, const RunData& d,
+                 const Eigen::VectorXd& z, const Pantograph& panto, std::span<const double> state,
+                 int c) {
+  const RunScratch& s = d.scratch;
+  const int num_states = m.pantograph_state_size;
+  const double dt = m.schedule.time_step;
+  const double ch = (1.0 + line.alpha) * line.beta * dt * dt;
+  const double cv = (1.0 + line.alpha) * line.gamma * dt;
+  double coupling = 0.0;
+  for (int q = 0; q < m.contacts.num_points(); ++q)
+    coupling += s.compliance(c, q) * z(num_states + q);
+  const double height = s.static_offset(c) + s.height0(c) + ch * coupling;
+  const double velocity = s.velocity0(c) + cv * coupling;
+  return panto.contact_force(state, m.contacts.strip[static_cast<size_t>(c)], height, velocity);
+}
+
 void contact_residual(const RunModel& m, const FeDynamics& line, RunData& d,
                       const Eigen::VectorXd& z, Eigen::VectorXd& out) {
   const RunScratch& s = d.scratch;
   const ContactLayout& cl = m.contacts;
   const int num_states = m.pantograph_state_size;
-  const int C = cl.num_points();
   const double dt = m.schedule.time_step;
-  const double ch = (1.0 + line.alpha) * line.beta * dt * dt;
-  const double cv = (1.0 + line.alpha) * line.gamma * dt;
   Eigen::VectorXd& rate = d.scratch.rate_trial;
   for (size_t p = 0; p < m.pantographs.size(); ++p) {
     const Pantograph& panto = *m.pantographs[p].dynamics;
@@ -403,13 +418,7 @@ void contact_residual(const RunModel& m, const FeDynamics& line, RunData& d,
     const int ns = panto.num_states();
     const std::span<const double> state(z.data() + off, static_cast<size_t>(ns));
     for (int c = cl.first_point[p]; c < cl.first_point[p + 1]; ++c) {
-      double coupling = 0.0;
-      for (int q = 0; q < C; ++q) coupling += s.compliance(c, q) * z(num_states + q);
-      const double height = s.static_offset(c) + s.height0(c) + ch * coupling;
-      const double velocity = s.velocity0(c) + cv * coupling;
-      const double force =
-          panto.contact_force(state, cl.strip[static_cast<size_t>(c)], height, velocity);
-      out(num_states + c) = z(num_states + c) - force;
+      out(num_states + c) = z(num_states + c) - law_force(m, line, d, z, panto, state, c);
     }
     panto.derivative(state, strip_forces(m, z.data() + num_states, p, d.scratch.strip_forces),
                      d.inputs[p], std::span<double>(rate.data() + off, static_cast<size_t>(ns)));
@@ -419,36 +428,83 @@ void contact_residual(const RunModel& m, const FeDynamics& line, RunData& d,
   }
 }
 
-/// Dense solve J x = b in place (partial pivoting); J is overwritten. No allocation.
-void gauss_solve(Eigen::MatrixXd& j, Eigen::VectorXd& b) {
-  const Eigen::Index m = b.size();
+/// LU factorisation with partial pivoting in place: P J = L U, L unit lower (below the
+/// diagonal), U upper; row k was swapped with row pivot[k]. A zero pivot (a column that is zero
+/// on and below the diagonal) is left in U and its unknown solves to zero. No allocation.
+void lu_factor(Eigen::MatrixXd& j, std::vector<int>& pivot) {
+  const Eigen::Index m = j.rows();
+  pivot.resize(static_cast<size_t>(m));
   for (Eigen::Index k = 0; k < m; ++k) {
     Eigen::Index piv = k;
     for (Eigen::Index i = k + 1; i < m; ++i) {
       if (std::abs(j(i, k)) > std::abs(j(piv, k))) piv = i;
     }
-    if (piv != k) {
-      j.row(k).swap(j.row(piv));
-      std::swap(b(k), b(piv));
-    }
-    const double pivot = j(k, k);
-    if (pivot == 0.0) continue;
+    pivot[static_cast<size_t>(k)] = static_cast<int>(piv);
+    if (piv != k) j.row(k).swap(j.row(piv));
+    const double p = j(k, k);
+    if (p == 0.0) continue;
     for (Eigen::Index i = k + 1; i < m; ++i) {
-      const double f = j(i, k) / pivot;
+      const double f = j(i, k) / p;
+      j(i, k) = f;
       if (f == 0.0) continue;
-      for (Eigen::Index c = k; c < m; ++c) j(i, c) -= f * j(k, c);
-      b(i) -= f * b(k);
+      for (Eigen::Index c = k + 1; c < m; ++c) j(i, c) -= f * j(k, c);
     }
-  }
-  for (Eigen::Index k = m - 1; k >= 0; --k) {
-    double s = b(k);
-    for (Eigen::Index c = k + 1; c < m; ++c) s -= j(k, c) * b(c);
-    b(k) = j(k, k) != 0.0 ? s / j(k, k) : 0.0;
   }
 }
 
+/// b <- J^{-1} b from lu_factor()'s factors. No allocation.
+void lu_solve(const Eigen::MatrixXd& lu, const std::vector<int>& pivot, Eigen::VectorXd& b) {
+  const Eigen::Index m = b.size();
+  for (Eigen::Index k = 0; k < m; ++k) std::swap(b(k), b(pivot[static_cast<size_t>(k)]));
+  for (Eigen::Index i = 1; i < m; ++i) {
+    double s = b(i);
+    for (Eigen::Index k = 0; k < i; ++k) s -= lu(i, k) * b(k);
+    b(i) = s;
+  }
+  for (Eigen::Index k = m - 1; k >= 0; --k) {
+    double s = b(k);
+    for (Eigen::Index c = k + 1; c < m; ++c) s -= lu(k, c) * b(c);
+    b(k) = lu(k, k) != 0.0 ? s / lu(k, k) : 0.0;
+  }
+}
+
+/// The largest change of an unknown relative to its size, as the convergence test measures it.
+double relative_step(const Eigen::VectorXd& dz, const Eigen::VectorXd& z) {
+  double r = 0.0;
+  for (Eigen::Index k = 0; k < dz.size(); ++k)
+    r = std::max(r, std::abs(dz(k)) / (1.0 + std::abs(z(k))));
+  return r;
+}
+
+/// A contact force that the contact law makes zero at the solution (the strip has left the
+/// wire) is set to exactly zero: the last Newton step leaves round-off there (of either sign,
+/// down to 1e-300 N), which would count as contact (force > 0) or not by chance.
+void settle_separations(const RunModel& m, const FeDynamics& line, RunData& d) {
+  RunScratch& s = d.scratch;
+  const ContactLayout& cl = m.contacts;
+  const int num_states = m.pantograph_state_size;
+  for (size_t p = 0; p < m.pantographs.size(); ++p) {
+    const Pantograph& panto = *m.pantographs[p].dynamics;
+    const std::span<const double> state(s.z.data() + cl.state_offset[p],
+                                        static_cast<size_t>(panto.num_states()));
+    for (int c = cl.first_point[p]; c < cl.first_point[p + 1]; ++c) {
+      if (law_force(m, line, d, s.z, panto, state, c) == 0.0) s.z(num_states + c) = 0.0;
+    }
+  }
+}
+
+/// A kept Jacobian serves while each step is at most this fraction of the one before.
+constexpr double kChordContraction = 0.1;
+
 /// Newton iterations on the contact unknowns from the explicit predictor; returns the
 /// iterations used (max + 1 if not converged). On exit scratch.z holds the solution.
+///
+/// The Jacobian (by finite differences: one residual per unknown) is kept, factorised, from
+/// one iteration, pass and step to the next, and made afresh at the current iterate only when
+/// the steps stop shrinking by kChordContraction per iteration (a contact lost or regained, a
+/// stop reached) or when none is kept yet. Over the 0.1-1 ms steps of an FE run it changes
+/// little, so most iterations cost one residual instead of one per unknown and the solution is
+/// the same to the convergence test's 1e-11.
 int solve_contact(const RunModel& m, const FeDynamics& line, RunData& d) {
   RunScratch& s = d.scratch;
   const int num_states = m.pantograph_state_size;
@@ -457,23 +513,50 @@ int solve_contact(const RunModel& m, const FeDynamics& line, RunData& d) {
   for (int c = 0; c < m.contacts.num_points(); ++c) s.z(num_states + c) = d.contact_force(c);
   const Eigen::Index size = s.z.size();
   const int max_iterations = m.integrator.max_iterations;
+  const bool kept = s.jacobian_factored;  // from an earlier pass or step
+  double last_step = 0.0;
   for (int it = 1; it <= max_iterations; ++it) {
     contact_residual(m, line, d, s.z, s.residual);
-    for (Eigen::Index k = 0; k < size; ++k) {
-      const double h = 1e-7 * (1.0 + std::abs(s.z(k)));
-      s.z_trial = s.z;
-      s.z_trial(k) += h;
-      contact_residual(m, line, d, s.z_trial, s.residual_trial);
-      s.jacobian.col(k) = (s.residual_trial - s.residual) / h;
+    if (it == 1 && kept) {
+      s.z_start = s.z;
+      s.residual_start = s.residual;
     }
-    s.dz = -s.residual;
-    gauss_solve(s.jacobian, s.dz);
+    bool fresh = false;  // the factors were made at this iterate
+    for (;;) {
+      if (!s.jacobian_factored) {
+        for (Eigen::Index k = 0; k < size; ++k) {
+          const double h = 1e-7 * (1.0 + std::abs(s.z(k)));
+          s.z_trial = s.z;
+          s.z_trial(k) += h;
+          contact_residual(m, line, d, s.z_trial, s.residual_trial);
+          s.jacobian.col(k) = (s.residual_trial - s.residual) / h;
+        }
+        lu_factor(s.jacobian, s.jacobian_pivot);
+        s.jacobian_factored = true;
+        fresh = true;
+        ++d.statistics.contact_jacobians;
+      }
+      s.dz = -s.residual;
+      lu_solve(s.jacobian, s.jacobian_pivot, s.dz);
+      if (fresh || it == 1 || relative_step(s.dz, s.z) <= kChordContraction * last_step) break;
+      // Too slow a contraction: a new Jacobian at this iterate, or, when the kept one made the
+      // first step (which may have gone astray), at the predictor, as if none had been kept.
+      s.jacobian_factored = false;
+      if (it == 2 && kept) {
+        s.z = s.z_start;
+        s.residual = s.residual_start;
+      }
+    }
+    last_step = relative_step(s.dz, s.z);
     s.z += s.dz;
     bool converged = true;
     for (Eigen::Index k = 0; k < size; ++k) {
       if (std::abs(s.dz(k)) > 1e-11 * (1.0 + std::abs(s.z(k)))) converged = false;
     }
-    if (converged) return it;
+    if (converged) {
+      settle_separations(m, line, d);
+      return it;
+    }
   }
   return max_iterations + 1;
 }
@@ -843,7 +926,10 @@ RunData make_run_data(const RunModel& m) {
     const int unknowns = m.pantograph_state_size + C;
     s.rate = s.rate_trial = Eigen::VectorXd::Zero(m.pantograph_state_size);
     s.z = s.z_trial = s.residual = s.residual_trial = s.dz = Eigen::VectorXd::Zero(unknowns);
+    s.z_start = s.residual_start = Eigen::VectorXd::Zero(unknowns);
     s.jacobian = Eigen::MatrixXd::Zero(unknowns, unknowns);
+    s.jacobian_pivot.assign(static_cast<size_t>(unknowns), 0);
+    s.jacobian_factored = false;
     s.compliance = Eigen::MatrixXd::Zero(C, C);
     s.height0 = s.velocity0 = s.static_offset = s.reference_height = Eigen::VectorXd::Zero(C);
     start_implicit(m, fe, d);

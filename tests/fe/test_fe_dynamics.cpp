@@ -1,6 +1,6 @@
 // FE catenary dynamics: a tensioned beam's frequencies, the wave speed of a travelling pulse,
 // energy conservation of undamped average acceleration, slack droppers carrying no
-// compression, and convergence in element size and time step.
+// compression, separations carrying no force, and convergence in element size and time step.
 
 #include <gtest/gtest.h>
 
@@ -127,6 +127,37 @@ TEST(FeDynamics, SlackDropperCarriesNoCompression) {
   EXPECT_GT(slack_steps, 100);
   EXPECT_GT(data.statistics.max_slack, 0);
   EXPECT_EQ(data.statistics.unconverged_steps, 0);
+}
+
+// A light pantograph fast over a span leaves the wire: every sample of a separation carries
+// exactly zero force (the contact law's zero, not the round-off of the last Newton step, which
+// would count as contact or not by its sign), and the contact Newton keeps its Jacobian over
+// most steps (a new one where contact is lost or regained), converging at every step.
+TEST(FeDynamics, SeparatedStripsCarryExactlyZeroForce) {
+  const CatenaryLine line = build_line(test::slack_dropper_span());
+  RunConfig config;
+  config.speed = 250 / 3.6;
+  config.time_step = 5e-4;
+  config.output_interval = 5e-4;
+  const RunModel run = prepare_run(line, {test::one_mass(8.0, 2000.0, 100.0, 5e4, 40.0)}, config);
+  RunData data = make_run_data(run);
+  while (!run_done(run, data)) step(run, data);
+  int lost = 0;
+  int dust = 0;
+  for (double f : data.result.pantographs[0].contact_force) {
+    if (f <= 0.0) ++lost;
+    if (f > 0.0 && f < 1e-6) ++dust;
+    EXPECT_GE(f, 0.0);
+  }
+  EXPECT_GT(lost, 10);
+  EXPECT_EQ(dust, 0);
+  const RunStatistics& st = data.statistics;
+  EXPECT_EQ(st.unconverged_steps, 0);
+  EXPECT_GE(st.contact_jacobians, 2);  // the first, and at least one after a separation
+  EXPECT_LT(10 * st.contact_jacobians, st.newton_iterations);
+  std::printf("%d of %zu samples separated; %ld contact Jacobians for %ld iterations\n", lost,
+              data.result.pantographs[0].contact_force.size(), st.contact_jacobians,
+              st.newton_iterations);
 }
 
 /// Viscous dampers to ground (FeModel::dampers): force -c v at their DOFs, in the iteration

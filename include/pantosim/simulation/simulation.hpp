@@ -67,6 +67,7 @@ struct RunStatistics {
   long solves = 0;              ///< full solves with it
   long dropper_iterations = 0;  ///< extra passes because a dropper changed state
   long newton_iterations = 0;   ///< contact Newton iterations over the run
+  long contact_jacobians = 0;   ///< contact Jacobians made (the iterations in between reuse one)
   long unconverged_steps = 0;   ///< steps that hit run.integrator.max_iterations
   int max_slack = 0;            ///< most droppers slack at once
 };
@@ -160,7 +161,12 @@ struct RunScratch {
   Eigen::VectorXd rate;        ///< pantograph state derivatives at the current time
   Eigen::VectorXd rate_trial;  ///< the same, scratch of the residual
   Eigen::VectorXd z, z_trial, residual, residual_trial, dz;
+  Eigen::VectorXd z_start, residual_start;  ///< the predictor and its residual
+  /// LU factors of the contact Jacobian, kept between iterations, passes and steps while it
+  /// serves (solve_contact in simulation.cpp).
   Eigen::MatrixXd jacobian;
+  std::vector<int> jacobian_pivot;
+  bool jacobian_factored = false;
   Eigen::MatrixXd compliance;          ///< m/N, between contact points
   Eigen::VectorXd height0, velocity0;  ///< m, m/s: contact-point wire motion without contact forces
   Eigen::VectorXd static_offset;       ///< m per point: static wire height minus its reference
