@@ -538,7 +538,11 @@ int solve_contact(const RunModel& m, const FeDynamics& line, RunData& d) {
       }
       s.dz = -s.residual;
       lu_solve(s.jacobian, s.jacobian_pivot, s.dz);
-      if (fresh || it == 1 || relative_step(s.dz, s.z) <= kChordContraction * last_step) break;
+      const double step = relative_step(s.dz, s.z);
+      if (fresh || it == 1 || step <= kChordContraction * last_step) {
+        last_step = step;
+        break;
+      }
       // Too slow a contraction: a new Jacobian at this iterate, or, when the kept one made the
       // first step (which may have gone astray), at the predictor, as if none had been kept.
       s.jacobian_factored = false;
@@ -547,7 +551,6 @@ int solve_contact(const RunModel& m, const FeDynamics& line, RunData& d) {
         s.residual = s.residual_start;
       }
     }
-    last_step = relative_step(s.dz, s.z);
     s.z += s.dz;
     bool converged = true;
     for (Eigen::Index k = 0; k < size; ++k) {
