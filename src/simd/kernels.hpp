@@ -14,20 +14,20 @@ struct StepPass {
   double dt, al, cu, cvel, bR, aR;  // step, alpha, predictor weights, Rayleigh b and a
   double bu, gv;                    // beta dt^2, gamma dt: corrector weights
   double cm1, inv_ck;  // 1 + (1+alpha) gamma dt aR; 1 / ((1+alpha)(gamma dt bR + beta dt^2))
-  double c_up, c_vp;   // K0 a1 weights advancing K0 up and K0 vp
+  double c_up, c_vp;   // a1 weights advancing up and vp (K0 a1 weights advancing K0 up, K0 vp)
+  double cw, cmw;      // K0 a1 and M a1 weights advancing w: c_up + bR c_vp, aR c_vp
   double inv_1pal;     // 1 / (1 + alpha)
   bool lumped;         // `mass` is the diagonal of M; else M a1 (correct, correct_predict)
   const double* mass;
-  double* mv;  // consistent mass: M vp (read by predict, advanced by correct_predict)
   double* u;
-  double* v;  // state at the start of the step, updated by correct
-  double* a;  // acceleration at the start (predict); the solved a1 (correct)
-  double* ku;
-  double* kv;  // K0 up and K0 vp, advanced by correct
+  double* v;   // state at the start of the step, updated by correct
+  double* a;   // the solved a1
+  double* w;   // K0 (up + bR vp) + aR M vp: the linear internal force at the predictors
+  double* kv;  // K0 vp; w and kv advanced by correct
   double* r;   // C v + f_int(u) (HHT), updated by correct
   double* up;
-  double* vp;    // predictors (predict writes vp only when lumped)
-  double* base;  // right-hand side without the sparse loads (predict), S0 a1 (correct)
+  double* vp;    // predictors
+  double* base;  // S0 a1 (correct), then the next right-hand side without the sparse loads
 };
 
 /// One instruction-set variant of the kernels.
@@ -49,17 +49,14 @@ struct Kernels {
   /// diag[r lanes + j]; y[r lanes + j] for r < rows. x and y distinct.
   void (*lane_product)(int nu, const int* dist, int rows, const double* lower, const double* diag,
                        const double* x, double* y);
-  /// Predictors up, vp and base = alpha r0 - (1+alpha)(K0 up + bR K0 vp + aR M vp) (M vp from
-  /// `mv` with a consistent mass).
-  void (*predict)(const StepPass& p);
   /// Newmark corrector from a1 (in a): u, v; K0 a1 = (S0 a1 - cm1 M a1) / ck from S0 a1
-  /// (in base) advances ku, kv; r <- (alpha r - M a1) / (1 + alpha). Returns a sum that is
+  /// (in base) advances w and kv; r <- (alpha r - M a1) / (1 + alpha). Returns a sum that is
   /// finite if and only if every new u and v is.
   double (*correct)(const StepPass& p);
-  /// correct, then at once predict for the next step on the new state (with a consistent mass
-  /// M vp advances in `mv` by dt M a1); the caller adds the sparse changes of r made after the
-  /// corrector to base (times alpha). u and v are not written (two streams fewer): they follow
-  /// from the new predictors and a (FeDynamics::displacement()).
+  /// correct, then at once the next step's predictors up, vp and base = alpha r - (1+alpha) w;
+  /// the caller adds the sparse changes of r made after the corrector to base (times alpha).
+  /// u and v are not written (two streams fewer): they follow from the new predictors and a
+  /// (FeDynamics::displacement()).
   double (*correct_predict)(const StepPass& p);
   /// The modal method's contact-point query: out[i] = sum_{n=1..terms} a[i + (n-1) rows]
   /// sin(n theta) for i < rows (`a` column-major, rows x terms), from s1 = sin(theta) and

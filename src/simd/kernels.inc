@@ -213,22 +213,11 @@ void lane_product(int nu, const int* dist, int rows, const double* lower, const 
 }
 
 // The loops take every vector as a __restrict parameter, so that the compiler knows the
-// stores alias neither each other nor the constants, and vectorises them.
-template <bool kLumped>
-void predict_loop(int n, const StepPass& c, const double* __restrict u, const double* __restrict v,
-                  const double* __restrict a, const double* __restrict ku,
-                  const double* __restrict kv, const double* __restrict mv,
-                  const double* __restrict r0, double* __restrict up, double* __restrict vp,
-                  double* __restrict base) {
-  for (int i = 0; i < n; ++i) {
-    const double vpi = v[i] + c.cvel * a[i];
-    up[i] = u[i] + c.dt * v[i] + c.cu * a[i];
-    if constexpr (kLumped) vp[i] = vpi;
-    const double mvp = kLumped ? mv[i] * vpi : mv[i];
-    const double bi = c.al * r0[i] - (1.0 + c.al) * (ku[i] + c.bR * kv[i] + c.aR * mvp);
-    base[i] = bi;
-  }
-}
+// stores alias neither each other nor the constants, and vectorises them. Both advance the
+// linear internal force at the predictors, w = K0 (up + bR vp) + aR M vp, and K0 vp by the
+// Newmark recursion: up1 - up0 = dt vp0 + c_up a1 and vp1 - vp0 = c_vp a1, so
+// w1 = w0 + dt K0 vp0 + (c_up + bR c_vp) K0 a1 + aR c_vp M a1 and K0 vp1 = K0 vp0 + c_vp K0 a1,
+// with K0 a1 = (S0 a1 - cm1 M a1) / ck from the solved equation: no product with K0 per step.
 
 // 0 x is 0 for finite x and NaN for an infinite or NaN one: the returned sum of 0 u + 0 v is
 // finite if and only if every u and v is (kLanes partial sums keep it a vector loop).
@@ -236,90 +225,70 @@ template <bool kLumped>
 double correct_loop(int n, const StepPass& c, const double* __restrict a0,
                     const double* __restrict up, const double* __restrict vp,
                     const double* __restrict s0a, const double* __restrict ma, double* __restrict u,
-                    double* __restrict v, double* __restrict ku, double* __restrict kv,
+                    double* __restrict v, double* __restrict w, double* __restrict kv,
                     double* __restrict r) {
   constexpr int P = kLanes;
   double finite[P];
   for (int j = 0; j < P; ++j) finite[j] = 0.0;
+  const auto at = [&](int k) {
+    const double a1 = a0[k];
+    const double ma1 = kLumped ? ma[k] * a1 : ma[k];
+    const double ka = (s0a[k] - c.cm1 * ma1) * c.inv_ck;
+    const double uk = up[k] + c.bu * a1;
+    const double vk = vp[k] + c.gv * a1;
+    u[k] = uk;
+    v[k] = vk;
+    w[k] += c.dt * kv[k] + c.cw * ka + c.cmw * ma1;
+    kv[k] += c.c_vp * ka;
+    r[k] = (c.al * r[k] - ma1) * c.inv_1pal;
+    return 0.0 * uk + 0.0 * vk;
+  };
   int i = 0;
   for (; i + P <= n; i += P) {
-    for (int j = 0; j < P; ++j) {
-      const int k = i + j;
-      const double a1 = a0[k];
-      const double ma1 = kLumped ? ma[k] * a1 : ma[k];
-      const double ka = (s0a[k] - c.cm1 * ma1) * c.inv_ck;
-      const double uk = up[k] + c.bu * a1;
-      const double vk = vp[k] + c.gv * a1;
-      u[k] = uk;
-      v[k] = vk;
-      ku[k] += c.dt * kv[k] + c.c_up * ka;
-      kv[k] += c.c_vp * ka;
-      r[k] = (c.al * r[k] - ma1) * c.inv_1pal;
-      finite[j] += 0.0 * uk + 0.0 * vk;
-    }
+    for (int j = 0; j < P; ++j) finite[j] += at(i + j);
   }
-  for (; i < n; ++i) {
-    const double a1 = a0[i];
-    const double ma1 = kLumped ? ma[i] * a1 : ma[i];
-    const double ka = (s0a[i] - c.cm1 * ma1) * c.inv_ck;
-    u[i] = up[i] + c.bu * a1;
-    v[i] = vp[i] + c.gv * a1;
-    ku[i] += c.dt * kv[i] + c.c_up * ka;
-    kv[i] += c.c_vp * ka;
-    r[i] = (c.al * r[i] - ma1) * c.inv_1pal;
-    finite[0] += 0.0 * u[i] + 0.0 * v[i];
-  }
+  for (; i < n; ++i) finite[0] += at(i);
   double sum = 0.0;
   for (int j = 0; j < P; ++j) sum += finite[j];
   return sum;
 }
 
-// correct_loop, then at once the next step's predict_loop on the new state (one pass over
-// memory instead of two). With a consistent mass, M a1 is in `m` and M vp is advanced in `mv`
-// by vp1 = vp0 + dt a1. The caller adds the sparse changes of r made after the corrector to
-// base. The new predictors come straight from the old ones, up1 = up0 + dt vp0 + c_up a1 and
+// correct_loop, then at once the next step's predictors on the new state (one pass over memory
+// instead of two). The caller adds the sparse changes of r made after the corrector to base.
+// The new predictors come straight from the old ones, up1 = up0 + dt vp0 + c_up a1 and
 // vp1 = vp0 + c_vp a1 (u1 = up0 + bu a1 and v1 = vp0 + gv a1 in up1 = u1 + dt v1 + cu a1 and
-// vp1 = v1 + cvel a1: the weights of the K0 recursion), with fewer operations than through
-// u1 and v1. The returned sum of the up1 is finite if and only if every u1 and v1 is: each is
-// finite exactly when up0, vp0 and a1 are, and so is up1 (short of an overflow).
+// vp1 = v1 + cvel a1), with fewer operations than through u1 and v1. The returned sum of the
+// up1 is finite if and only if every u1 and v1 is: each is finite exactly when up0, vp0 and a1
+// are, and so is up1 (short of an overflow).
 template <bool kLumped>
 inline double correct_predict_at(int k, const StepPass& c, const double* __restrict a0,
                                  double* __restrict up, double* __restrict vp,
                                  double* __restrict base, const double* __restrict m,
-                                 double* __restrict mv, double* __restrict ku,
-                                 double* __restrict kv, double* __restrict r) {
+                                 double* __restrict w, double* __restrict kv,
+                                 double* __restrict r) {
   const double a1 = a0[k];
   const double ma1 = kLumped ? m[k] * a1 : m[k];
   const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
   const double kvk = kv[k];
-  const double kuk = ku[k] + c.dt * kvk + c.c_up * ka;
-  const double kvn = kvk + c.c_vp * ka;
-  ku[k] = kuk;
-  kv[k] = kvn;
+  const double wk = w[k] + c.dt * kvk + c.cw * ka + c.cmw * ma1;
+  w[k] = wk;
+  kv[k] = kvk + c.c_vp * ka;
   const double rk = (c.al * r[k] - ma1) * c.inv_1pal;
   r[k] = rk;
   // Next step's predictors.
   const double vp0 = vp[k];
   const double upk = up[k] + c.dt * vp0 + c.c_up * a1;
-  const double vpk = vp0 + c.c_vp * a1;
   up[k] = upk;
-  vp[k] = vpk;
-  double mvp;
-  if constexpr (kLumped) {
-    mvp = m[k] * vpk;
-  } else {
-    mvp = mv[k] + c.dt * ma1;
-    mv[k] = mvp;
-  }
-  base[k] = c.al * rk - (1.0 + c.al) * (kuk + c.bR * kvn + c.aR * mvp);
+  vp[k] = vp0 + c.c_vp * a1;
+  base[k] = c.al * rk - (1.0 + c.al) * wk;
   return upk;
 }
 
 template <bool kLumped>
 double correct_predict_loop(int n, const StepPass& constants, const double* __restrict a0,
                             double* __restrict up, double* __restrict vp, double* __restrict base,
-                            const double* __restrict m, double* __restrict mv,
-                            double* __restrict ku, double* __restrict kv, double* __restrict r) {
+                            const double* __restrict m, double* __restrict w, double* __restrict kv,
+                            double* __restrict r) {
   constexpr int P = kLanes;
   const StepPass c = constants;  // a local copy, which no store of the loop can alias
   double finite[P];
@@ -329,35 +298,25 @@ double correct_predict_loop(int n, const StepPass& constants, const double* __re
   int i = 0;
   for (; i + P <= n; i += P) {
     for (int j = 0; j < P; ++j)
-      finite[j] += correct_predict_at<kLumped>(i + j, c, a0, up, vp, base, m, mv, ku, kv, r);
+      finite[j] += correct_predict_at<kLumped>(i + j, c, a0, up, vp, base, m, w, kv, r);
   }
-  for (; i < n; ++i)
-    finite[0] += correct_predict_at<kLumped>(i, c, a0, up, vp, base, m, mv, ku, kv, r);
+  for (; i < n; ++i) finite[0] += correct_predict_at<kLumped>(i, c, a0, up, vp, base, m, w, kv, r);
   double sum = 0.0;
   for (int j = 0; j < P; ++j) sum += finite[j];
   return sum;
 }
 
 double correct_predict(const StepPass& p) {
-  return p.lumped ? correct_predict_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.mv, p.ku,
-                                               p.kv, p.r)
-                  : correct_predict_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.mv, p.ku,
-                                                p.kv, p.r);
-}
-
-void predict(const StepPass& p) {
-  if (p.lumped) {
-    predict_loop<true>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mass, p.r, p.up, p.vp, p.base);
-  } else {
-    predict_loop<false>(p.n, p, p.u, p.v, p.a, p.ku, p.kv, p.mv, p.r, p.up, p.vp, p.base);
-  }
+  return p.lumped
+             ? correct_predict_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.w, p.kv, p.r)
+             : correct_predict_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.w, p.kv, p.r);
 }
 
 double correct(const StepPass& p) {
-  return p.lumped ? correct_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.ku,
-                                       p.kv, p.r)
-                  : correct_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.ku,
-                                        p.kv, p.r);
+  return p.lumped
+             ? correct_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.w, p.kv, p.r)
+             : correct_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.w, p.kv,
+                                   p.r);
 }
 
 // Rows [i0, i0 + V kWidth) of the mode shapes: each row's sum over the terms in order, kept in
@@ -439,9 +398,8 @@ void mode_shapes(int rows, int terms, const double* a, double s1, double c1, dou
 }  // namespace
 
 const Kernels& kernels() {
-  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,           &lane_solve,
-                         &spike_correct,     &lane_product,    &predict,
-                         &correct,           &correct_predict, &mode_shapes};
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,   &lane_solve,      &spike_correct,
+                         &lane_product,      &correct, &correct_predict, &mode_shapes};
   return k;
 }
 

@@ -26,7 +26,7 @@ namespace pantosim {
 namespace {
 
 constexpr double kLocalTolerance = 1e-14;  // relative truncation of the local responses
-constexpr long kStiffnessResync = 256;     // steps between exact products K0 up, K0 vp
+constexpr long kStiffnessResync = 256;     // steps between exact products (FeData::linear_force)
 
 double at(const Eigen::VectorXd& x, int dof) { return dof < 0 ? 0.0 : x(dof); }
 
@@ -118,19 +118,20 @@ simd::StepPass step_pass(const FeDynamics& m, FeData& d) {
   sc.inv_ck = 1.0 / ((1.0 + al) * (ga * dt * sc.bR + be * dt * dt));
   sc.c_up = sc.bu + dt * sc.gv + sc.cu;
   sc.c_vp = sc.gv + sc.cvel;
+  sc.cw = sc.c_up + sc.bR * sc.c_vp;
+  sc.cmw = sc.aR * sc.c_vp;
   sc.inv_1pal = 1.0 / (1.0 + al);
   sc.lumped = m.lumped;
   sc.u = d.u.data();
   sc.v = d.v.data();
   sc.a = d.a.data();
-  sc.ku = d.stiffness_up.data();
+  sc.w = d.linear_force.data();
   sc.kv = d.stiffness_vp.data();
   sc.r = d.internal.data();
   sc.up = d.up.data();
   sc.vp = d.vp.data();
   sc.base = d.rhs_base.data();
   if (m.lumped) sc.mass = m.mass_diagonal.data();
-  sc.mv = m.lumped ? nullptr : d.mass_vp.data();
   return sc;
 }
 
@@ -302,10 +303,9 @@ FeData FeDynamics::make_data(int num_points, const std::vector<int>& slots) cons
   const int stored_size = solver.storage_size();
   const size_t D = dropper_k.size();
   FeData d;
-  d.u = d.v = d.a = d.internal = d.stiffness_up = d.stiffness_vp =
+  d.u = d.v = d.a = d.internal = d.linear_force = d.stiffness_vp =
       Eigen::VectorXd::Zero(stored_size);
   d.up = d.vp = d.rhs_base = d.rhs = Eigen::VectorXd::Zero(stored_size);
-  if (!lumped) d.mass_vp = Eigen::VectorXd::Zero(stored_size);
   d.work = Eigen::VectorXd::Zero(n);
   d.slack = static_slack;
   d.trial_slack = d.slack;
@@ -347,36 +347,42 @@ int FeDynamics::reference_wire(double x) const {
   return -1;
 }
 
-void FeDynamics::predict(FeData& d, long step, std::span<const double> forces) const {
-  // Predictors, and rhs_base = alpha r0 - (1+alpha) r(up, vp) - alpha f0 (+ (1+alpha) f1
-  // through the responses), r(up, vp) = K0 (up + bR vp) + aR M vp, with K0 up, K0 vp (and M vp
-  // for a consistent mass) from the recursion (exact products at step 0 and every
-  // kStiffnessResync steps). The solve then
+void FeDynamics::predict(FeData& d, std::span<const double> forces) const {
+  // Predictors, and rhs_base = alpha r0 - (1+alpha) w - alpha f0 (+ (1+alpha) f1 through the
+  // responses), w = r(up, vp) = K0 (up + bR vp) + aR M vp, from the recursion of the previous
+  // step's fused pass; here, where that pass did not run (step 0, before every
+  // kStiffnessResync-th step, after a window's move), from exact products. The solve then
   // writes a1 into a (the acceleration at the start of the step is only needed by the predictor).
   const int n = static_cast<int>(d.u.size());  // stored size
   const double dt = time_step;
-  simd::StepPass sc = step_pass(*this, d);
   if (!d.predicted) {
     sync_state(d);
-    double* u = d.u.data();
-    double* v = d.v.data();
-    double* a = d.a.data();
+    const simd::StepPass sc = step_pass(*this, d);
+    const double* u = d.u.data();
+    const double* v = d.v.data();
+    const double* a = d.a.data();
+    const double* r = d.internal.data();
     double* up = d.up.data();
     double* vp = d.vp.data();
-    if (step % kStiffnessResync == 0 || d.products_stale) {
-      d.products_stale = false;
-      for (int i = 0; i < n; ++i) {
-        up[i] = u[i] + dt * v[i] + sc.cu * a[i];
-        vp[i] = v[i] + sc.cvel * a[i];
-      }
-      stiffness_product.multiply(up, sc.ku);
-      stiffness_product.multiply(vp, sc.kv);
+    double* w = d.linear_force.data();
+    double* kv = d.stiffness_vp.data();
+    double* base = d.rhs_base.data();
+    double* mvp = d.rhs.data();  // scratch: M vp
+    for (int i = 0; i < n; ++i) {
+      up[i] = u[i] + dt * v[i] + sc.cu * a[i];
+      vp[i] = v[i] + sc.cvel * a[i];
     }
-    if (!lumped) {
-      for (int i = 0; i < n; ++i) vp[i] = v[i] + sc.cvel * a[i];
-      mass_product.multiply(vp, sc.mv);
+    stiffness_product.multiply(up, w);
+    stiffness_product.multiply(vp, kv);
+    if (lumped) {
+      for (int i = 0; i < n; ++i) mvp[i] = sc.mass[i] * vp[i];
+    } else {
+      mass_product.multiply(vp, mvp);
     }
-    simd::simd_kernels().predict(sc);
+    for (int i = 0; i < n; ++i) {
+      w[i] += rayleigh_stiffness * kv[i] + rayleigh_mass * mvp[i];
+      base[i] = alpha * r[i] - (1.0 + alpha) * w[i];
+    }
     add_damper_predictor(*this, d);
   }
   d.predicted = false;
@@ -523,8 +529,8 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
   }
   // S0 a1 = rhs - (S - S0) a1: rhs_base (which holds the slack corrections of the last solve,
   // made with the solver's states) plus the contact loads, minus the slack droppers' change of
-  // S. Then K0 a1 = (S0 a1 - (1 + cm) M a1) / ck advances K0 up and K0 vp to the next
-  // predictors.
+  // S. Then K0 a1 = (S0 a1 - (1 + cm) M a1) / ck advances the linear internal force w and
+  // K0 vp to the next predictors.
   const double slack_scale = (1.0 + al) * beta * dt * dt;
   for (size_t k = 0; k < D; ++k) {
     if (!d.factored_slack[k]) continue;
@@ -553,7 +559,7 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
     sc.mass = d.rhs.data();
   }
   // The next step's predictors come out of the same pass, except before a step that makes the
-  // K0 (and M) products exact again (it needs u, v, a first).
+  // products exact again (it needs u, v, a first).
   const simd::Kernels& kernels = simd::simd_kernels();
   const bool fuse = (step + 1) % kStiffnessResync != 0;
   const double finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
@@ -642,8 +648,7 @@ FeData FeDynamics::carry_over(const FeDynamics& from, FeData& old) const {
   d.trial_slack = d.slack;
   d.factored_slack.clear();  // the next begin_passes() updates the solver for these states
   d.state_stored = true;
-  d.predicted = false;
-  d.products_stale = true;
+  d.predicted = false;  // the next predict() makes the products exact
   return d;
 }
 

@@ -493,7 +493,11 @@ void settle_separations(const RunModel& m, const FeDynamics& line, RunData& d) {
   }
 }
 
-/// A kept Jacobian serves while each step is at most this fraction of the one before.
+/// The contact Newton's convergence test: every unknown's step at most this times (1 + |z|).
+constexpr double kContactTolerance = 1e-11;
+
+/// A kept Jacobian serves while each step is at most this fraction of the one before (and the
+/// iterations left suffice at that rate).
 constexpr double kChordContraction = 0.1;
 
 /// Newton iterations on the contact unknowns from the explicit predictor; returns the
@@ -502,7 +506,8 @@ constexpr double kChordContraction = 0.1;
 /// The Jacobian (by finite differences: one residual per unknown) is kept, factorised, from
 /// one iteration, pass and step to the next, and made afresh at the current iterate only when
 /// the steps stop shrinking by kChordContraction per iteration (a contact lost or regained, a
-/// stop reached) or when none is kept yet. Over the 0.1-1 ms steps of an FE run it changes
+/// stop reached), when the iterations left would not reach the tolerance at the rate seen, or
+/// when none is kept yet. Over the 0.1-1 ms steps of an FE run it changes
 /// little, so most iterations cost one residual instead of one per unknown and the solution is
 /// the same to the convergence test's 1e-11.
 int solve_contact(const RunModel& m, const FeDynamics& line, RunData& d) {
@@ -539,7 +544,16 @@ int solve_contact(const RunModel& m, const FeDynamics& line, RunData& d) {
       s.dz = -s.residual;
       lu_solve(s.jacobian, s.jacobian_pivot, s.dz);
       const double step = relative_step(s.dz, s.z);
-      if (fresh || it == 1 || step <= kChordContraction * last_step) {
+      bool keep = fresh || it == 1;
+      if (!keep && step <= kChordContraction * last_step) {
+        // ... and only if at this rate the remaining iterations reach the tolerance.
+        const double rate = step / last_step;
+        const double needed = step > kContactTolerance && rate > 0.0
+                                  ? std::ceil(std::log(kContactTolerance / step) / std::log(rate))
+                                  : 0.0;
+        keep = it + needed <= max_iterations;
+      }
+      if (keep) {
         last_step = step;
         break;
       }
@@ -554,7 +568,7 @@ int solve_contact(const RunModel& m, const FeDynamics& line, RunData& d) {
     s.z += s.dz;
     bool converged = true;
     for (Eigen::Index k = 0; k < size; ++k) {
-      if (std::abs(s.dz(k)) > 1e-11 * (1.0 + std::abs(s.z(k)))) converged = false;
+      if (std::abs(s.dz(k)) > kContactTolerance * (1.0 + std::abs(s.z(k)))) converged = false;
     }
     if (converged) {
       settle_separations(m, line, d);
@@ -591,7 +605,7 @@ void step_implicit(const RunModel& m, const FeDynamics& line, RunData& d) {
   const std::span<const double> forces_new(s.z.data() + num_states, static_cast<size_t>(C));
 
   if (drive_actuators(m, d)) pantograph_rates(m, d);
-  line.predict(ld, d.step_index, forces_now);
+  line.predict(ld, forces_now);
   // Contact points at the end of the step.
   const double leading = m.schedule.leading_position(m.schedule.time(d.step_index + 1));
   for (int c = 0; c < C; ++c) {

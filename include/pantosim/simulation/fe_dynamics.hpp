@@ -53,14 +53,12 @@ struct FeData {
   Eigen::VectorXd u, v, a;
   bool state_stored = true;
   Eigen::VectorXd internal;  ///< stored; N, C v + f_int(u) at the current time (HHT)
-  // K0 up and K0 vp at the next step's predictors, kept by the Newmark recursion itself (K0 a1
-  // follows from the solved equation), so that no product with K0 is needed per step; made
-  // exact again from u, v, a every kStiffnessResync steps, and at step 0 (tests may set the
-  // state after preparation).
-  Eigen::VectorXd stiffness_up, stiffness_vp;  ///< stored
-  /// Consistent mass only (else empty): M vp at the next step's predictor, by the same recursion
-  /// (vp1 = vp0 + dt a1, so one product M a1 per step) and made exact when K0 up and K0 vp are.
-  Eigen::VectorXd mass_vp;
+  // The linear internal force at the next step's predictors, K0 (up + bR vp) + aR M vp, and
+  // K0 vp, kept by the Newmark recursion itself (K0 a1 follows from the solved equation, and
+  // with a consistent mass one product M a1 per step), so that no product with K0 is needed per
+  // step; made exact again from u, v, a every kStiffnessResync steps, at step 0 (tests may set
+  // the state after preparation) and after a moving window's move.
+  Eigen::VectorXd linear_force, stiffness_vp;  ///< stored
   /// Stored: the predictors of the next step and the part of its right-hand side that does not
   /// depend on the contact forces; valid while `predicted` (the previous step's corrector pass
   /// computed them).
@@ -68,9 +66,6 @@ struct FeData {
   /// up, vp and rhs_base already hold the next step's predictors; a test that changes u, v or a
   /// between steps must clear it.
   bool predicted = false;
-  /// The next predict() makes K0 up, K0 vp (and M vp) exact, whatever the step (after the state
-  /// was set from outside, as carry_over() does).
-  bool products_stale = false;
   std::vector<unsigned char> slack;           ///< dropper states at the current time
   std::vector<unsigned char> factored_slack;  ///< states the solver's updates were made for
   std::vector<double> dropper_applied;        ///< N, slack correction (1+alpha) c_d in rhs_base now
@@ -144,9 +139,9 @@ struct FeDynamics {
   int reference_wire(double x) const;
 
   // ---- the phases of a step ----
-  /// Predictors up, vp and the contact-independent right-hand side of step `step` (HHT: with
-  /// `forces`, the contact forces at the current time, at the current contact points).
-  void predict(FeData& d, long step, std::span<const double> forces) const;
+  /// Predictors up, vp and the contact-independent right-hand side of the coming step (HHT:
+  /// with `forces`, the contact forces at the current time, at the current contact points).
+  void predict(FeData& d, std::span<const double> forces) const;
   /// Contact point `point` at x at the end of the step: its contact wire's element and shape
   /// functions there. Returns the static height of the wire there minus `reference` (m). A
   /// point whose wire does not reach x is absent (no element, kAbsentHeight above), except that
