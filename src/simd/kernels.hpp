@@ -16,7 +16,7 @@ struct StepPass {
   double cm1, inv_ck;  // 1 + (1+alpha) gamma dt aR; 1 / ((1+alpha)(gamma dt bR + beta dt^2))
   double c_up, c_vp;   // a1 weights advancing up and vp (K0 a1 weights advancing K0 up, K0 vp)
   double cw, cmw;      // K0 a1 and M a1 weights advancing w: c_up + bR c_vp, aR c_vp
-  double inv_1pal;     // 1 / (1 + alpha)
+  double cr, cmr;      // K0 a1 and M a1 weights of w1 - r1: dt gv + cu + bR cvel, aR cvel
   bool lumped;         // `mass` is the diagonal of M; else M a1 (correct, correct_predict)
   const double* mass;
   double* u;
@@ -24,7 +24,6 @@ struct StepPass {
   double* a;   // the solved a1
   double* w;   // K0 (up + bR vp) + aR M vp: the linear internal force at the predictors
   double* kv;  // K0 vp; w and kv advanced by correct
-  double* r;   // C v + f_int(u) (HHT), updated by correct
   double* up;
   double* vp;    // predictors
   double* base;  // S0 a1 (correct), then the next right-hand side without the sparse loads
@@ -50,12 +49,13 @@ struct Kernels {
   void (*lane_product)(int nu, const int* dist, int rows, const double* lower, const double* diag,
                        const double* x, double* y);
   /// Newmark corrector from a1 (in a): u, v; K0 a1 = (S0 a1 - cm1 M a1) / ck from S0 a1
-  /// (in base) advances w and kv; r <- (alpha r - M a1) / (1 + alpha). Returns a sum that is
-  /// finite if and only if every new u and v is.
+  /// (in base) advances w and kv. Returns a sum that is finite if and only if every new u and
+  /// v is.
   double (*correct)(const StepPass& p);
-  /// correct, then at once the next step's predictors up, vp and base = alpha r - (1+alpha) w;
-  /// the caller adds the sparse changes of r made after the corrector to base (times alpha).
-  /// u and v are not written (two streams fewer): they follow from the new predictors and a
+  /// correct, then at once the next step's predictors up, vp and
+  /// base = alpha r1 - (1+alpha) w1 with r1 the linear internal force at the end of the step;
+  /// the caller adds alpha times the sparse internal forces (dampers, slack droppers). u and v
+  /// are not written (two streams fewer): they follow from the new predictors and a
   /// (FeDynamics::displacement()).
   double (*correct_predict)(const StepPass& p);
   /// The modal method's contact-point query: out[i] = sum_{n=1..terms} a[i + (n-1) rows]

@@ -225,8 +225,7 @@ template <bool kLumped>
 double correct_loop(int n, const StepPass& c, const double* __restrict a0,
                     const double* __restrict up, const double* __restrict vp,
                     const double* __restrict s0a, const double* __restrict ma, double* __restrict u,
-                    double* __restrict v, double* __restrict w, double* __restrict kv,
-                    double* __restrict r) {
+                    double* __restrict v, double* __restrict w, double* __restrict kv) {
   constexpr int P = kLanes;
   double finite[P];
   for (int j = 0; j < P; ++j) finite[j] = 0.0;
@@ -240,7 +239,6 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0,
     v[k] = vk;
     w[k] += c.dt * kv[k] + c.cw * ka + c.cmw * ma1;
     kv[k] += c.c_vp * ka;
-    r[k] = (c.al * r[k] - ma1) * c.inv_1pal;
     return 0.0 * uk + 0.0 * vk;
   };
   int i = 0;
@@ -254,18 +252,20 @@ double correct_loop(int n, const StepPass& c, const double* __restrict a0,
 }
 
 // correct_loop, then at once the next step's predictors on the new state (one pass over memory
-// instead of two). The caller adds the sparse changes of r made after the corrector to base.
-// The new predictors come straight from the old ones, up1 = up0 + dt vp0 + c_up a1 and
-// vp1 = vp0 + c_vp a1 (u1 = up0 + bu a1 and v1 = vp0 + gv a1 in up1 = u1 + dt v1 + cu a1 and
-// vp1 = v1 + cvel a1), with fewer operations than through u1 and v1. The returned sum of the
-// up1 is finite if and only if every u1 and v1 is: each is finite exactly when up0, vp0 and a1
-// are, and so is up1 (short of an overflow).
+// instead of two), and base = alpha r1 - (1+alpha) w1 with r1 the linear internal force at the
+// end of the step: w1 less its change from u1, v1 to up1 = u1 + dt v1 + cu a1 and
+// vp1 = v1 + cvel a1, i.e. r1 = w1 - dt K0 v1 - (cu + bR cvel) K0 a1 - aR cvel M a1 with
+// K0 v1 = K0 vp0 + gv K0 a1 (no vector of internal forces to read and write). The caller adds
+// alpha times the sparse internal forces. The new predictors come straight from the old ones,
+// up1 = up0 + dt vp0 + c_up a1 and vp1 = vp0 + c_vp a1 (u1 = up0 + bu a1 and v1 = vp0 + gv a1
+// in up1 = u1 + dt v1 + cu a1 and vp1 = v1 + cvel a1), with fewer operations than through u1
+// and v1. The returned sum of the up1 is finite if and only if every u1 and v1 is: each is
+// finite exactly when up0, vp0 and a1 are, and so is up1 (short of an overflow).
 template <bool kLumped>
 inline double correct_predict_at(int k, const StepPass& c, const double* __restrict a0,
                                  double* __restrict up, double* __restrict vp,
                                  double* __restrict base, const double* __restrict m,
-                                 double* __restrict w, double* __restrict kv,
-                                 double* __restrict r) {
+                                 double* __restrict w, double* __restrict kv) {
   const double a1 = a0[k];
   const double ma1 = kLumped ? m[k] * a1 : m[k];
   const double ka = (base[k] - c.cm1 * ma1) * c.inv_ck;
@@ -273,22 +273,19 @@ inline double correct_predict_at(int k, const StepPass& c, const double* __restr
   const double wk = w[k] + c.dt * kvk + c.cw * ka + c.cmw * ma1;
   w[k] = wk;
   kv[k] = kvk + c.c_vp * ka;
-  const double rk = (c.al * r[k] - ma1) * c.inv_1pal;
-  r[k] = rk;
-  // Next step's predictors.
   const double vp0 = vp[k];
   const double upk = up[k] + c.dt * vp0 + c.c_up * a1;
   up[k] = upk;
   vp[k] = vp0 + c.c_vp * a1;
-  base[k] = c.al * rk - (1.0 + c.al) * wk;
+  base[k] = -wk - c.al * (c.dt * kvk + c.cr * ka + c.cmr * ma1);
   return upk;
 }
 
 template <bool kLumped>
 double correct_predict_loop(int n, const StepPass& constants, const double* __restrict a0,
                             double* __restrict up, double* __restrict vp, double* __restrict base,
-                            const double* __restrict m, double* __restrict w, double* __restrict kv,
-                            double* __restrict r) {
+                            const double* __restrict m, double* __restrict w,
+                            double* __restrict kv) {
   constexpr int P = kLanes;
   const StepPass c = constants;  // a local copy, which no store of the loop can alias
   double finite[P];
@@ -298,25 +295,23 @@ double correct_predict_loop(int n, const StepPass& constants, const double* __re
   int i = 0;
   for (; i + P <= n; i += P) {
     for (int j = 0; j < P; ++j)
-      finite[j] += correct_predict_at<kLumped>(i + j, c, a0, up, vp, base, m, w, kv, r);
+      finite[j] += correct_predict_at<kLumped>(i + j, c, a0, up, vp, base, m, w, kv);
   }
-  for (; i < n; ++i) finite[0] += correct_predict_at<kLumped>(i, c, a0, up, vp, base, m, w, kv, r);
+  for (; i < n; ++i) finite[0] += correct_predict_at<kLumped>(i, c, a0, up, vp, base, m, w, kv);
   double sum = 0.0;
   for (int j = 0; j < P; ++j) sum += finite[j];
   return sum;
 }
 
 double correct_predict(const StepPass& p) {
-  return p.lumped
-             ? correct_predict_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.w, p.kv, p.r)
-             : correct_predict_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.w, p.kv, p.r);
+  return p.lumped ? correct_predict_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.w, p.kv)
+                  : correct_predict_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.w, p.kv);
 }
 
 double correct(const StepPass& p) {
   return p.lumped
-             ? correct_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.w, p.kv, p.r)
-             : correct_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.w, p.kv,
-                                   p.r);
+             ? correct_loop<true>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.w, p.kv)
+             : correct_loop<false>(p.n, p, p.a, p.up, p.vp, p.base, p.mass, p.u, p.v, p.w, p.kv);
 }
 
 // Rows [i0, i0 + V kWidth) of the mode shapes: each row's sum over the terms in order, kept in

@@ -30,16 +30,6 @@ constexpr long kStiffnessResync = 256;     // steps between exact products (FeDa
 
 double at(const Eigen::VectorXd& x, int dof) { return dof < 0 ? 0.0 : x(dof); }
 
-// y = M x for the mass matrix (diagonal when lumped), model order.
-void mass_times(const FeDynamics& m, const double* x, double* y) {
-  if (m.lumped) {
-    const double* diag = m.mass.diagonal_entries().data();
-    for (int i = 0; i < m.mass.size(); ++i) y[i] = diag[i] * x[i];
-  } else {
-    m.mass.multiply(x, y);
-  }
-}
-
 // sum_j N_j value(index_j) over the contact point's shape functions, skipping fixed DOFs (-1).
 template <class Value>
 double contact_sum(const FeContactPoint& c, const std::array<int, 4>& index, Value value) {
@@ -63,11 +53,37 @@ double contact_response(const FeContactPoint& c, const Eigen::VectorXd& x) {
 
 // Dropper correction c_d(u) = f(e) - f(e0) - k (e - e0), e = e0 + u_upper - u_lower, for the
 // state `slack` (f = kc e while slack, k e while taut).
-double dropper_correction(const FeDynamics& m, size_t i, const Eigen::VectorXd& u, bool slack) {
-  const double delta = at(u, m.dropper_upper_stored[i]) - at(u, m.dropper_lower_stored[i]);
+double dropper_correction_at(const FeDynamics& m, size_t i, double delta, bool slack) {
   const double e = m.dropper_e0[i] + delta;
   const double f = (slack ? m.dropper_kc[i] : m.dropper_k[i]) * e;
   return f - m.dropper_f0[i] - m.dropper_k[i] * delta;
+}
+
+double dropper_correction(const FeDynamics& m, size_t i, const Eigen::VectorXd& u, bool slack) {
+  return dropper_correction_at(
+      m, i, at(u, m.dropper_upper_stored[i]) - at(u, m.dropper_lower_stored[i]), slack);
+}
+
+// alpha times the internal forces that the vector passes' linear force leaves out, at the
+// state FeDynamics::displacement() and velocity() give: the dampers' c v and the slack
+// droppers' corrections (states `slack`), into the HHT term alpha r of the next right-hand side.
+void add_sparse_internal(const FeDynamics& m, FeData& d, const std::vector<unsigned char>& slack) {
+  if (m.alpha == 0.0) return;
+  double* base = d.rhs_base.data();
+  for (size_t k = 0; k < m.damper_stored.size(); ++k) {
+    const int i = m.damper_stored[k];
+    base[i] += m.alpha * m.damper_coefficient[k] * m.velocity(d, i);
+  }
+  for (size_t k = 0; k < slack.size(); ++k) {
+    if (!slack[k]) continue;
+    const int iu = m.dropper_upper_stored[k];
+    const int il = m.dropper_lower_stored[k];
+    const double delta =
+        (iu >= 0 ? m.displacement(d, iu) : 0.0) - (il >= 0 ? m.displacement(d, il) : 0.0);
+    const double c = m.alpha * dropper_correction_at(m, k, delta, true);
+    if (iu >= 0) base[iu] += c;
+    if (il >= 0) base[il] -= c;
+  }
 }
 
 // Update the solver of S for the droppers marked in trial_slack: each slack dropper adds
@@ -120,14 +136,14 @@ simd::StepPass step_pass(const FeDynamics& m, FeData& d) {
   sc.c_vp = sc.gv + sc.cvel;
   sc.cw = sc.c_up + sc.bR * sc.c_vp;
   sc.cmw = sc.aR * sc.c_vp;
-  sc.inv_1pal = 1.0 / (1.0 + al);
+  sc.cr = dt * sc.gv + sc.cu + sc.bR * sc.cvel;
+  sc.cmr = sc.aR * sc.cvel;
   sc.lumped = m.lumped;
   sc.u = d.u.data();
   sc.v = d.v.data();
   sc.a = d.a.data();
   sc.w = d.linear_force.data();
   sc.kv = d.stiffness_vp.data();
-  sc.r = d.internal.data();
   sc.up = d.up.data();
   sc.vp = d.vp.data();
   sc.base = d.rhs_base.data();
@@ -361,7 +377,7 @@ void FeDynamics::predict(FeData& d, std::span<const double> forces) const {
     const double* u = d.u.data();
     const double* v = d.v.data();
     const double* a = d.a.data();
-    const double* r = d.internal.data();
+    double* r = d.internal.data();  // scratch: u + bR v
     double* up = d.up.data();
     double* vp = d.vp.data();
     double* w = d.linear_force.data();
@@ -379,10 +395,24 @@ void FeDynamics::predict(FeData& d, std::span<const double> forces) const {
     } else {
       mass_product.multiply(vp, mvp);
     }
-    for (int i = 0; i < n; ++i) {
-      w[i] += rayleigh_stiffness * kv[i] + rayleigh_mass * mvp[i];
-      base[i] = alpha * r[i] - (1.0 + alpha) * w[i];
+    for (int i = 0; i < n; ++i) w[i] += rayleigh_stiffness * kv[i] + rayleigh_mass * mvp[i];
+    // HHT: alpha r0, the internal force at the current state; its linear part
+    // K0 (u + bR v) + aR M v by products too (base and rhs as scratch).
+    if (alpha != 0.0) {
+      double* mv = d.rhs.data();
+      for (int i = 0; i < n; ++i) r[i] = u[i] + rayleigh_stiffness * v[i];
+      stiffness_product.multiply(r, base);
+      if (lumped) {
+        for (int i = 0; i < n; ++i) mv[i] = sc.mass[i] * v[i];
+      } else {
+        mass_product.multiply(v, mv);
+      }
+      for (int i = 0; i < n; ++i) base[i] = alpha * (base[i] + rayleigh_mass * mv[i]);
+    } else {
+      std::fill(base, base + n, 0.0);
     }
+    for (int i = 0; i < n; ++i) base[i] -= (1.0 + alpha) * w[i];
+    add_sparse_internal(*this, d, d.slack);
     add_damper_predictor(*this, d);
   }
   d.predicted = false;
@@ -511,7 +541,7 @@ void FeDynamics::end_passes(FeData& d, bool settled) const {
 }
 
 double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
-                          std::span<const double> previous, RunStatistics& statistics) const {
+                          RunStatistics& statistics) const {
   const double al = alpha;
   const double dt = time_step;
   const size_t P = d.next_contact.size();
@@ -565,27 +595,10 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
   const double finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
   d.predicted = fuse;
   d.state_stored = !fuse;
-  if (fuse) add_damper_predictor(*this, d);
-  double* r = d.internal.data();
-  // HHT: the contact loads in r; a fused predictor saw r without them, so base gets alpha
-  // times the change.
-  const auto add_to_r = [&](int dof, double value) {
-    r[dof] += value;
-    if (fuse) base[dof] += al * value;
-  };
-  if (al != 0.0) {
-    for (size_t p = 0; p < P; ++p) {
-      const FeContactPoint& c0 = d.contact[p];
-      const FeContactPoint& c1 = d.next_contact[p];
-      for (int j = 0; j < 4; ++j) {
-        if (c1.stored[static_cast<size_t>(j)] >= 0)
-          add_to_r(c1.stored[static_cast<size_t>(j)], forces[p] * c1.shape[static_cast<size_t>(j)]);
-        if (c0.stored[static_cast<size_t>(j)] >= 0) {
-          add_to_r(c0.stored[static_cast<size_t>(j)],
-                   -al / (1.0 + al) * previous[p] * c0.shape[static_cast<size_t>(j)]);
-        }
-      }
-    }
+  if (fuse) {
+    // HHT: alpha r1 of the next right-hand side; the pass gave its linear part.
+    add_sparse_internal(*this, d, d.factored_slack);
+    add_damper_predictor(*this, d);
   }
   d.slack = d.trial_slack;
   int num_slack = 0;
@@ -613,13 +626,8 @@ void FeDynamics::start(FeData& d, std::span<const double> forces) const {
   BandedLdlt mass_factor;
   if (!mass_factor.factor(mass))
     throw SimulationError("the FE mass matrix is not positive definite");
-  Eigen::VectorXd internal = a;  // f0, for r = f0 - M a0 below
   mass_factor.solve(a.data());
-  Eigen::VectorXd ma(n);
-  mass_times(*this, a.data(), ma.data());
-  internal -= ma;  // zero up to round-off: r(0) = 0 at statics
   set_natural(d.a, a);
-  set_natural(d.internal, internal);
 }
 
 FeData FeDynamics::carry_over(const FeDynamics& from, FeData& old) const {
@@ -635,7 +643,6 @@ FeData FeDynamics::carry_over(const FeDynamics& from, FeData& old) const {
     d.u(to) = old.u(at);
     d.v(to) = old.v(at);
     d.a(to) = old.a(at);
-    d.internal(to) = old.internal(at);
   }
   // Droppers by their index in the whole line (both lists ascending).
   const std::vector<int>& origin = line->dropper_origin;

@@ -637,7 +637,7 @@ void step_implicit(const RunModel& m, const FeDynamics& line, RunData& d) {
   line.end_passes(ld, settled);
 
   // Accept: the wire, then the pantographs.
-  const double finite = line.accept(ld, d.step_index, forces_new, forces_now, d.statistics);
+  const double finite = line.accept(ld, d.step_index, forces_new, d.statistics);
   for (int k = 0; k < num_states; ++k) d.state(k) = s.z(k);
   for (int c = 0; c < C; ++c) d.contact_force(c) = s.z(num_states + c);
   pantograph_rates(m, d);

@@ -52,7 +52,8 @@ struct FeData {
   /// the next predictors and a (FeDynamics::displacement(), velocity(), sync_state()).
   Eigen::VectorXd u, v, a;
   bool state_stored = true;
-  Eigen::VectorXd internal;  ///< stored; N, C v + f_int(u) at the current time (HHT)
+  Eigen::VectorXd internal;  ///< stored; scratch of predict() (the HHT internal force follows
+                             ///< from the state: the fused pass forms alpha r1 itself)
   // The linear internal force at the next step's predictors, K0 (up + bR vp) + aR M vp, and
   // K0 vp, kept by the Newmark recursion itself (K0 a1 follows from the solved equation, and
   // with a consistent mass one product M a1 per step), so that no product with K0 is needed per
@@ -164,16 +165,15 @@ struct FeDynamics {
                         RunStatistics& statistics) const;
   /// After the last pass: when the states did not settle, the solver's states stand.
   void end_passes(FeData& d, bool settled) const;
-  /// Accept the step with the contact `forces` (N per point; `previous` at the start of the
-  /// step): Newmark updates, the next step's predictors, the dropper states. Returns a sum
-  /// that is finite exactly when the new state is.
+  /// Accept the step with the contact `forces` (N per point): Newmark updates, the next step's
+  /// predictors, the dropper states. Returns a sum that is finite exactly when the new state is.
   double accept(FeData& d, long step, std::span<const double> forces,
-                std::span<const double> previous, RunStatistics& statistics) const;
+                RunStatistics& statistics) const;
   /// Initial accelerations consistent with the contact `forces` at t = 0: M a = sum F n.
   void start(FeData& d, std::span<const double> forces) const;
   /// A moving window's step to the next window (docs/fe-model.md, "Moving window"): this
   /// window's data with the state of `old`, a run on the window `from` of the same line. The
-  /// DOFs both windows share keep u, v, a and the HHT internal forces, the new ones start at
+  /// DOFs both windows share keep u, v and a, the new ones start at
   /// rest; the droppers both share keep their states. The contact points must then be located
   /// again (locate_now()).
   FeData carry_over(const FeDynamics& from, FeData& old) const;
