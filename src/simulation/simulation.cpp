@@ -383,10 +383,6 @@ void step_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) {
 
 // ---- implicit scheme (FE: the wire's implicit step, pantographs by the trapezoidal rule) ----
 
-/// Residual of the coupled contact equations at z = [states of every pantograph, then the
-/// force of every contact point]:
-///   R_x = x - x0 - dt/2 (rate0 + f(x, F)),  R_F = F - contact_force(x, height(F), velocity(F)),
-/// with the wire at the contact points affine in the forces through the compliance.
 /// The contact law's force at contact point c of pantograph `panto` (its states `state`) for
 /// the unknowns z: the wire there is affine in the forces through the compliance.
 double law_force(const RunModel& m, const FeDynamics& line, const RunData& d,
@@ -405,6 +401,10 @@ double law_force(const RunModel& m, const FeDynamics& line, const RunData& d,
   return panto.contact_force(state, m.contacts.strip[static_cast<size_t>(c)], height, velocity);
 }
 
+/// Residual of the coupled contact equations at z = [states of every pantograph, then the
+/// force of every contact point]:
+///   R_x = x - x0 - dt/2 (rate0 + f(x, F)),  R_F = F - contact_force(x, height(F), velocity(F)),
+/// with the wire at the contact points affine in the forces through the compliance.
 void contact_residual(const RunModel& m, const FeDynamics& line, RunData& d,
                       const Eigen::VectorXd& z, Eigen::VectorXd& out) {
   const RunScratch& s = d.scratch;
@@ -507,9 +507,9 @@ constexpr double kChordContraction = 0.1;
 /// one iteration, pass and step to the next, and made afresh at the current iterate only when
 /// the steps stop shrinking by kChordContraction per iteration (a contact lost or regained, a
 /// stop reached), when the iterations left would not reach the tolerance at the rate seen, or
-/// when none is kept yet. Over the 0.1-1 ms steps of an FE run it changes
-/// little, so most iterations cost one residual instead of one per unknown and the solution is
-/// the same to the convergence test's 1e-11.
+/// when none is kept yet. Over the 0.1-1 ms steps of an FE run it changes little, so most
+/// iterations cost one residual instead of one per unknown, and the solution is the same to
+/// the convergence test's 1e-11 (docs/fe-model.md, "Contact").
 int solve_contact(const RunModel& m, const FeDynamics& line, RunData& d) {
   RunScratch& s = d.scratch;
   const int num_states = m.pantograph_state_size;
