@@ -1,6 +1,7 @@
 // FE catenary dynamics: a tensioned beam's frequencies, the wave speed of a travelling pulse,
 // energy conservation of undamped average acceleration, slack droppers carrying no
-// compression, separations carrying no force, and convergence in element size and time step.
+// compression, separations carrying no force, the HHT equation at every step, and convergence in
+// element size and time step.
 
 #include <gtest/gtest.h>
 
@@ -297,6 +298,61 @@ TEST(FeDynamics, DampersDissipateExactlyTheirPowerUnderAverageAcceleration) {
     };
     // 1.5 s: several passages of the pulse, 5 K0 resyncs.
     expect_balanced(energy_balance(free_run(line, 1e-3, 150.0), 1500, power), mass, "dampers");
+  }
+}
+
+// HHT-alpha with Rayleigh damping and dampers, for both mass matrices: every step of a free line
+// satisfies its equation M a1 + (1+alpha) r(u1, v1) - alpha r(u0, v0) = 0, with
+// r(u, v) = K0 u + (aR M + bR K0) v + sum_k c_k v_k formed here from the model's matrices,
+// independently of the step's recursions (the carried linear force at the predictors, the
+// internal force formed in the pass, the exact products every 256 steps). Tolerance 1e-10 of
+// the largest internal force, set before the first run: measured 2e-11 for both masses (the
+// recursions' round-off between their exact products); leaving the dampers out of the
+// internal force formed after the pass gives 5e-2.
+TEST(FeDynamics, HhtStepsSatisfyTheirEquationWithDampersAndRayleighDamping) {
+  for (const char* mass : {"lumped", "consistent"}) {
+    CatenarySpec spec = pulse_line_spec(mass);
+    spec.fe.rayleigh_mass = 0.5;        // 1/s
+    spec.fe.rayleigh_stiffness = 2e-4;  // s
+    const double impedance = std::sqrt(28000.0 * 2.378);
+    const CatenaryLine line = with_dampers(spec, {1.0, 76.2, 150.0}, impedance);
+    const FeModel& model = line.fe()->model;
+    const double alpha = -0.1;
+    const RunModel run = free_run(line, 1e-3, 150.0, "hht", alpha);
+    const FeDynamics& fe = fe_of(run);
+    RunData data = make_run_data(run);
+    set_pulse_at_rest(run, data);
+    const Eigen::Index n = model.num_dofs;
+    Eigen::VectorXd t(n);
+    const auto internal = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+      Eigen::VectorXd r(n);
+      fe.stiffness.multiply(u.data(), r.data());
+      fe.stiffness.multiply(v.data(), t.data());
+      r += spec.fe.rayleigh_stiffness * t;
+      fe.mass.multiply(v.data(), t.data());
+      r += spec.fe.rayleigh_mass * t;
+      for (const FeDamper& damper : model.dampers)
+        r(damper.dof) += damper.coefficient * v(damper.dof);
+      return r;
+    };
+    double worst = 0.0;
+    double largest = 0.0;
+    for (int k = 0; k < 600; ++k) {
+      fe.sync_state(fe_of(data));
+      const Eigen::VectorXd r0 = internal(fe.natural(fe_of(data).u), fe.natural(fe_of(data).v));
+      step(run, data);
+      fe.sync_state(fe_of(data));
+      const Eigen::VectorXd r1 = internal(fe.natural(fe_of(data).u), fe.natural(fe_of(data).v));
+      const Eigen::VectorXd a1 = fe.natural(fe_of(data).a);
+      fe.mass.multiply(a1.data(), t.data());
+      const Eigen::VectorXd residual = t + (1.0 + alpha) * r1 - alpha * r0;
+      worst = std::max(worst, residual.cwiseAbs().maxCoeff());
+      largest = std::max(largest, r1.cwiseAbs().maxCoeff());
+    }
+    ASSERT_GT(largest, 0.0) << mass;
+    EXPECT_LT(worst, 1e-10 * largest) << mass;
+    std::printf("%s: worst HHT residual %.2e of the largest internal force\n", mass,
+                worst / largest);
   }
 }
 
