@@ -7,8 +7,9 @@
 
 namespace pantosim::simd {
 
-/// The two vector passes of an FE time step (HHT-alpha / Newmark with Rayleigh damping,
-/// src/simulation/fe_dynamics.cpp): constants and the n-vectors they read and write.
+/// The vector pass of an FE time step, the corrector alone or fused with the next step's
+/// predictor (HHT-alpha / Newmark with Rayleigh damping, src/simulation/fe_dynamics.cpp):
+/// constants and the n-vectors it reads and writes.
 struct StepPass {
   int n = 0;
   double dt, al, cu, cvel, bR, aR;  // step, alpha, predictor weights, Rayleigh b and a
