@@ -295,12 +295,11 @@ void print_summary(const Case& c, const CaseResult& r) {
     const FeSpec& f = fe->model.fe;
     print_field(
         0, "moving window",
-        fmt::format(
-            "{} m ahead, {} m behind, {} m absorbing layers; {} (off the window "
-            "the wire is at rest)",
-            format_value(f.moving_window_ahead), format_value(f.moving_window_behind),
-            format_value(f.moving_window_absorbing),
-            plural(static_cast<int>(std::max(0L, r.run_statistics.factorizations - 1)), "move")));
+        fmt::format("{} m ahead, {} m behind, {} m absorbing layers; {} (off the window "
+                    "the wire is at rest)",
+                    format_value(f.moving_window_ahead), format_value(f.moving_window_behind),
+                    format_value(f.moving_window_absorbing),
+                    plural(static_cast<int>(r.run_statistics.window_moves), "move")));
   }
   for (std::size_t i = 0; i < r.simulation.pantographs.size(); ++i) {
     const PantographHistory& h = r.simulation.pantographs[i];

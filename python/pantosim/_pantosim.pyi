@@ -911,6 +911,7 @@ class RunStatistics:
     dropper_iterations: int
     newton_iterations: int
     contact_jacobians: int
+    window_moves: int
     unconverged_steps: int
     max_slack: int
 

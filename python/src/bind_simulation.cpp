@@ -435,6 +435,7 @@ void bind_simulation(py::module_& m) {
       .def_readonly("dropper_iterations", &RunStatistics::dropper_iterations)
       .def_readonly("newton_iterations", &RunStatistics::newton_iterations)
       .def_readonly("contact_jacobians", &RunStatistics::contact_jacobians)
+      .def_readonly("window_moves", &RunStatistics::window_moves)
       .def_readonly("unconverged_steps", &RunStatistics::unconverged_steps)
       .def_readonly("max_slack", &RunStatistics::max_slack);
 

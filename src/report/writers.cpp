@@ -546,7 +546,7 @@ json moving_window_json(const CaseResult& result) {
   return json{{"ahead_m", fe->model.fe.moving_window_ahead},
               {"behind_m", fe->model.fe.moving_window_behind},
               {"absorbing_m", fe->model.fe.moving_window_absorbing},
-              {"moves", std::max(0L, result.run_statistics.factorizations - 1)}};
+              {"moves", result.run_statistics.window_moves}};
 }
 
 std::string summary_json(const Case& c, const CaseResult& result) {

@@ -64,16 +64,20 @@ double dropper_correction(const FeDynamics& m, size_t i, const Eigen::VectorXd& 
       m, i, at(u, m.dropper_upper_stored[i]) - at(u, m.dropper_lower_stored[i]), slack);
 }
 
-// alpha times the internal forces that the vector passes' linear force leaves out, at the
-// state FeDynamics::displacement() and velocity() give: the dampers' c v and the slack
-// droppers' corrections (states `slack`), into the HHT term alpha r of the next right-hand side.
-void add_sparse_internal(const FeDynamics& m, FeData& d, const std::vector<unsigned char>& slack) {
-  if (m.alpha == 0.0) return;
+// The dampers' and slack droppers' share of the next right-hand side, which the vector passes
+// leave out (their C v is the Rayleigh terms', their internal force the linear one): at each
+// damper c (alpha v - (1+alpha) vp) (HHT's alpha r at the state FeDynamics::velocity() gives,
+// the predictor's -(1+alpha) r(vp)), and alpha times the corrections of the droppers slack in
+// `slack` at the state displacement() gives (their predictor part is solve_free()'s, which
+// depends on the pass's dropper states).
+void add_sparse_forces(const FeDynamics& m, FeData& d, const std::vector<unsigned char>& slack) {
   double* base = d.rhs_base.data();
+  const double* vp = d.vp.data();
   for (size_t k = 0; k < m.damper_stored.size(); ++k) {
     const int i = m.damper_stored[k];
-    base[i] += m.alpha * m.damper_coefficient[k] * m.velocity(d, i);
+    base[i] += m.damper_coefficient[k] * (m.alpha * m.velocity(d, i) - (1.0 + m.alpha) * vp[i]);
   }
+  if (m.alpha == 0.0) return;
   for (size_t k = 0; k < slack.size(); ++k) {
     if (!slack[k]) continue;
     const int iu = m.dropper_upper_stored[k];
@@ -83,6 +87,16 @@ void add_sparse_internal(const FeDynamics& m, FeData& d, const std::vector<unsig
     const double c = m.alpha * dropper_correction_at(m, k, delta, true);
     if (iu >= 0) base[iu] += c;
     if (il >= 0) base[il] -= c;
+  }
+}
+
+// y = M x in the stored order (the diagonal when lumped).
+void stored_mass_times(const FeDynamics& m, const double* x, double* y) {
+  if (m.lumped) {
+    const double* diag = m.mass_diagonal.data();
+    for (Eigen::Index i = 0; i < m.mass_diagonal.size(); ++i) y[i] = diag[i] * x[i];
+  } else {
+    m.mass_product.multiply(x, y);
   }
 }
 
@@ -100,18 +114,6 @@ void update_solver(const FeDynamics& m, FeData& d, RunStatistics& statistics) {
   }
   d.factored_slack = d.trial_slack;
   ++statistics.solver_updates;
-}
-
-// The dampers' part of the predicted right-hand side: -(1+alpha) c vp at each damper's DOF
-// (the vector passes leave C v to the Rayleigh terms).
-void add_damper_predictor(const FeDynamics& m, FeData& d) {
-  double* base = d.rhs_base.data();
-  const double* vp = d.vp.data();
-  const double scale = 1.0 + m.alpha;
-  for (size_t k = 0; k < m.damper_stored.size(); ++k) {
-    const int i = m.damper_stored[k];
-    base[i] -= scale * m.damper_coefficient[k] * vp[i];
-  }
 }
 
 // The constants of the two vector passes of a step (predict and correct, simd/kernels.hpp).
@@ -383,37 +385,27 @@ void FeDynamics::predict(FeData& d, std::span<const double> forces) const {
     double* w = d.linear_force.data();
     double* kv = d.stiffness_vp.data();
     double* base = d.rhs_base.data();
-    double* mvp = d.rhs.data();  // scratch: M vp
+    double* mx = d.rhs.data();  // scratch: M vp, then M v
     for (int i = 0; i < n; ++i) {
       up[i] = u[i] + dt * v[i] + sc.cu * a[i];
       vp[i] = v[i] + sc.cvel * a[i];
     }
     stiffness_product.multiply(up, w);
     stiffness_product.multiply(vp, kv);
-    if (lumped) {
-      for (int i = 0; i < n; ++i) mvp[i] = sc.mass[i] * vp[i];
-    } else {
-      mass_product.multiply(vp, mvp);
-    }
-    for (int i = 0; i < n; ++i) w[i] += rayleigh_stiffness * kv[i] + rayleigh_mass * mvp[i];
+    stored_mass_times(*this, vp, mx);
+    for (int i = 0; i < n; ++i) w[i] += rayleigh_stiffness * kv[i] + rayleigh_mass * mx[i];
     // HHT: alpha r0, the internal force at the current state; its linear part
-    // K0 (u + bR v) + aR M v by products too (base and rhs as scratch).
+    // K0 (u + bR v) + aR M v by products too (base as scratch).
     if (alpha != 0.0) {
-      double* mv = d.rhs.data();
       for (int i = 0; i < n; ++i) r[i] = u[i] + rayleigh_stiffness * v[i];
       stiffness_product.multiply(r, base);
-      if (lumped) {
-        for (int i = 0; i < n; ++i) mv[i] = sc.mass[i] * v[i];
-      } else {
-        mass_product.multiply(v, mv);
-      }
-      for (int i = 0; i < n; ++i) base[i] = alpha * (base[i] + rayleigh_mass * mv[i]);
+      stored_mass_times(*this, v, mx);
+      for (int i = 0; i < n; ++i) base[i] = alpha * (base[i] + rayleigh_mass * mx[i]);
     } else {
       std::fill(base, base + n, 0.0);
     }
     for (int i = 0; i < n; ++i) base[i] -= (1.0 + alpha) * w[i];
-    add_sparse_internal(*this, d, d.slack);
-    add_damper_predictor(*this, d);
+    add_sparse_forces(*this, d, d.slack);
   }
   d.predicted = false;
   if (alpha != 0.0) {
@@ -595,11 +587,7 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
   const double finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
   d.predicted = fuse;
   d.state_stored = !fuse;
-  if (fuse) {
-    // HHT: alpha r1 of the next right-hand side; the pass gave its linear part.
-    add_sparse_internal(*this, d, d.factored_slack);
-    add_damper_predictor(*this, d);
-  }
+  if (fuse) add_sparse_forces(*this, d, d.factored_slack);  // the pass gave the linear part
   d.slack = d.trial_slack;
   int num_slack = 0;
   for (size_t k = 0; k < D; ++k) num_slack += d.slack[k];

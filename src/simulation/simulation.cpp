@@ -747,6 +747,7 @@ void move_window(const RunModel& m, RunData& d) {
   d.fe_window_line = std::move(line);
   d.fe_window_dynamics = std::move(dynamics);
   ++d.statistics.factorizations;
+  ++d.statistics.window_moves;
 }
 
 }  // namespace

@@ -68,6 +68,7 @@ struct RunStatistics {
   long dropper_iterations = 0;  ///< extra passes because a dropper changed state
   long newton_iterations = 0;   ///< contact Newton iterations over the run
   long contact_jacobians = 0;   ///< contact Jacobians made (the iterations in between reuse one)
+  long window_moves = 0;        ///< FE moving window: moves to the next window
   long unconverged_steps = 0;   ///< steps that hit run.integrator.max_iterations
   int max_slack = 0;            ///< most droppers slack at once
 };
