@@ -14,19 +14,54 @@
 namespace pantosim {
 namespace {
 
-// Largest value over the contact wire of sum_i phi_i(x)^2 / M_i: the inverse of the smallest
-// effective point mass the kept modes give the wire (for the coupled step bound).
+// Largest value over the contact wire of F(x) = sum_i phi_i(x)^2 / M_i: the inverse of the
+// smallest effective point mass the kept modes give the wire (for the coupled step bound), at
+// the 16 M + 1 points x_k = k L / (16 M).
+//
+// With phi_i(x) = sum_m B_mi sin(m t), t = pi x / L, F = s^T G s where G = B D B^T, D =
+// diag(1 / M_i), s_m = sin(m t); and sin(m t) sin(n t) = (cos((m - n) t) - cos((m + n) t)) / 2
+// makes F a cosine polynomial of degree 2 M: F(t) = sum_q c_q cos(q t), c_q the sums of G
+// along its diagonals |m - n| = q (plus) and anti-diagonals m + n = q (minus), halved. Forming
+// G costs M^2 N and each point 2 M, instead of M N per point by the modes directly: at the
+// default discretisation (M = 1024, N = 150) milliseconds instead of a third of a second.
 double max_point_flexibility(const ModalBasis& modes) {
   const int M = modes.sine_terms;
-  const int num_points = 16 * M + 1;
-  std::vector<double> s(static_cast<size_t>(M));
-  const auto block = modes.wire_coefficients(modes.contact_wire);
+  if (M <= 0 || modes.num_modes() == 0) return 0.0;
+  const Eigen::MatrixXd scaled = modes.wire_coefficients(modes.contact_wire) *
+                                 modes.modal_mass.cwiseSqrt().cwiseInverse().asDiagonal();
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(M, M);
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(scaled);  // lower triangle of B D B^T
+  std::vector<double> c(static_cast<size_t>(2 * M + 1), 0.0);
+  for (int n = 0; n < M; ++n) {  // terms m + 1 >= n + 1 (0-based m >= n), each pair once
+    c[0] += 0.5 * gram(n, n);
+    c[static_cast<size_t>(2 * n + 2)] -= 0.5 * gram(n, n);
+    for (int m = n + 1; m < M; ++m) {  // G symmetric: (m, n) and (n, m) together
+      c[static_cast<size_t>(m - n)] += gram(m, n);
+      c[static_cast<size_t>(m + n + 2)] -= gram(m, n);
+    }
+  }
+  // F at a block of points at a time by Clenshaw's recurrence, b_q = c_q + 2 cos(t) b_{q+1} -
+  // b_{q+2}, F = c_0 + cos(t) b_1 - b_2; the inner loop runs over the block's points.
+  constexpr int kBlock = 64;
+  const int intervals = 16 * M;
   double best = 0.0;
-  for (int k = 1; k + 1 < num_points; ++k) {
-    sine_terms_at(modes.length * k / (num_points - 1), modes.length, M, s.data());
-    const Eigen::Map<const Eigen::VectorXd> sv(s.data(), M);
-    const Eigen::VectorXd phi = block.transpose() * sv;
-    best = std::max(best, (phi.array().square() / modes.modal_mass.array()).sum());
+  double two_cos[kBlock], b1[kBlock], b2[kBlock];
+  for (int first = 1; first < intervals; first += kBlock) {  // interior points: F = 0 at the ends
+    const int count = std::min(kBlock, intervals - first);
+    for (int k = 0; k < count; ++k) {
+      two_cos[k] = 2.0 * std::cos(std::numbers::pi * (first + k) / intervals);
+      b1[k] = 0.0;
+      b2[k] = 0.0;
+    }
+    for (int q = 2 * M; q >= 1; --q) {
+      const double cq = c[static_cast<size_t>(q)];
+      for (int k = 0; k < count; ++k) {
+        const double b0 = cq + two_cos[k] * b1[k] - b2[k];
+        b2[k] = b1[k];
+        b1[k] = b0;
+      }
+    }
+    for (int k = 0; k < count; ++k) best = std::max(best, c[0] + 0.5 * two_cos[k] * b1[k] - b2[k]);
   }
   return best;
 }

@@ -74,13 +74,6 @@ TimeStepCheck rk4_step_check(const ModalBasis& modes,
   };
 }
 
-bool all_finite(const Eigen::VectorXd& v) {
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (!std::isfinite(v(i))) return false;
-  }
-  return true;
-}
-
 [[noreturn]] void non_finite(double t, long step) {
   throw SimulationError(fmt::format(
       "the state became non-finite at t = {:.6g} s (step {}): the step is too large for the "
@@ -377,7 +370,7 @@ void step_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) {
   d.state += (h / 6.0) * (s.k1 + 2.0 * s.k2 + 2.0 * s.k3 + s.k4);
   ++d.step_index;
   ++d.statistics.steps;
-  if (!all_finite(d.state)) non_finite(run_time(m, d), d.step_index);
+  if (!d.state.allFinite()) non_finite(run_time(m, d), d.step_index);
   observe_explicit(m, line, d);
 }
 

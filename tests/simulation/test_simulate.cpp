@@ -230,6 +230,35 @@ TEST(Simulate, ContactForceConvergesWithTheStep) {
   EXPECT_GT(d42 / d21, 8.0);  // and the error falls at high order
 }
 
+// The step check's coupled rate is sqrt(rigid^2 + k_c F_max), F_max = max_x sum_i phi_i(x)^2 / M_i
+// over x_k = k L / (16 M): formed here from the mode shapes point by point, against
+// check_step's cosine-polynomial form of the same sum (round-off apart, the same number).
+TEST(Simulate, StepCheckUsesTheWiresLargestPointFlexibility) {
+  for (int terms : {20, 64}) {
+    CatenarySpec spec = test::thesis_baseline();
+    spec.modal.sine_terms = terms;
+    spec.modal.num_modes = 0;  // every physical mode below the cut-off
+    const Line s(build_line(spec));
+    const std::vector<MovingPantograph> pantographs = make_pantographs({thesis_prototype_1()});
+    const int M = s.modes.sine_terms;
+    double flexibility = 0.0;
+    for (int k = 1; k < 16 * M; ++k) {
+      const double x = s.modes.length * k / (16.0 * M);
+      double f = 0.0;
+      for (int i = 0; i < s.modes.num_modes(); ++i) {
+        f += std::pow(s.modes.shape(i, s.modes.contact_wire, x), 2) / s.modes.modal_mass(i);
+      }
+      flexibility = std::max(flexibility, f);
+    }
+    const Pantograph& p = *pantographs.front().dynamics;
+    const double coupled =
+        std::sqrt(p.max_rate() * p.max_rate() + p.contact_stiffness() * flexibility);
+    const double expected = std::max(s.modes.omega.maxCoeff(), coupled);
+    ASSERT_GT(coupled, s.modes.omega.maxCoeff()) << "the wire's share must decide the rate";
+    EXPECT_NEAR(check_step(s.modes, pantographs).max_rate, expected, 1e-12 * expected) << M;
+  }
+}
+
 TEST(Simulate, UnstableStepIsRefusedWithAWorkingSuggestion) {
   const Line s = baseline();
   const StepCheck check = check_step(s.modes, make_pantographs({thesis_prototype_1()}));

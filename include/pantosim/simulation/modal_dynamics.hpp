@@ -89,14 +89,10 @@ inline void ModalDynamics::contact_motion(const Eigen::VectorXd& y, int point,
   const int N = num_modes;
   const double* load = s.load.col(point).data();
   const double* z = y.data();
-  double h = 0.0;
-  double v = 0.0;
-  for (int i = 0; i < N; ++i) {
-    h += load[i] * z[i];
-    v += load[i] * z[N + i];
-  }
-  height = h;
-  velocity = v;
+  // Eigen's packet reductions: the products are independent, one chain of N adds is not.
+  const Eigen::Map<const Eigen::VectorXd> shapes(load, N);
+  height = shapes.dot(Eigen::Map<const Eigen::VectorXd>(z, N));
+  velocity = shapes.dot(Eigen::Map<const Eigen::VectorXd>(z + N, N));
 }
 
 inline void ModalDynamics::rate(const Eigen::VectorXd& y, const ModalScratch& s,
