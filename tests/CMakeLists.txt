@@ -23,16 +23,19 @@ gtest_discover_tests(pantosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # Under the sanitizers the FE and modal unit tests suffice for the kernels' memory checks; the
 # standards regression again would add about 2 min of CPU there (it runs with baseline kernels in
 # the release pass).
+# The modal runs' RK4 vector loops and mode shapes are kernels too: the thesis regression and
+# the run tests (a few seconds) check them.
+set(modal_kernel_tests ModalDynamics.*:Simulate.*:*ThesisForces*:*ThesisLossOfContact*)
 if(PANTOSIM_SANITIZE)
-  set(baseline_kernel_tests Fe*:ModalDynamics.*)
+  set(baseline_kernel_tests Fe*:${modal_kernel_tests})
 else()
-  set(baseline_kernel_tests Fe*:StandardsRegression.*:ModalDynamics.*)
+  set(baseline_kernel_tests Fe*:StandardsRegression.*:${modal_kernel_tests})
 endif()
 add_test(NAME fe_tests_baseline_kernels
          COMMAND pantosim_tests --gtest_filter=${baseline_kernel_tests})
 set_tests_properties(fe_tests_baseline_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=baseline TIMEOUT 900)
-# The modal kernel with AVX2 too where the default is AVX-512 (a no-op repeat elsewhere).
-add_test(NAME modal_tests_avx2_kernels COMMAND pantosim_tests --gtest_filter=ModalDynamics.*)
+# The modal kernels with AVX2 too where the default is AVX-512 (a no-op repeat elsewhere).
+add_test(NAME modal_tests_avx2_kernels COMMAND pantosim_tests --gtest_filter=${modal_kernel_tests})
 set_tests_properties(modal_tests_avx2_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=avx2)
 
 # Command-line tests: run the built pantosim binary end to end.

@@ -94,6 +94,7 @@ class LumpedPantograph final : public Pantograph {
       names_.push_back(s.name);
     }
     n_ = static_cast<int>(mass_.size());
+    for (double m : mass_) inverse_mass_.push_back(1.0 / m);
     contact_stiffness_ = 0.0;
     for (const Strip& s : strips_) contact_stiffness_ += s.stiffness;
     max_rate_ = compute_max_rate();
@@ -148,7 +149,8 @@ class LumpedPantograph final : public Pantograph {
       const double travel = y[i] - (i > 0 ? y[i - 1] : 0.0);
       const double travel_rate = v[i] - (i > 0 ? v[i - 1] : 0.0);
       double force = link.stiffness * travel + link.damping * travel_rate;
-      if (travel_rate < 0.0) force += link.one_way_damping * travel_rate;
+      // min(rate, 0) rather than a branch on the rate's sign: it changes sign at every swing.
+      force += link.one_way_damping * std::min(travel_rate, 0.0);
       if (travel > link.stop_max) force += stop_stiffness_ * (travel - link.stop_max);
       if (travel < link.stop_min) force += stop_stiffness_ * (travel - link.stop_min);
       // Friction and force-travel springs only where given, so that a link without them
@@ -169,7 +171,7 @@ class LumpedPantograph final : public Pantograph {
       dv[n_ - 1] += input.head_force;
       if (n_ > 1) dv[n_ - 2] -= input.head_force;
     }
-    for (int i = 0; i < n_; ++i) dv[i] /= mass_[static_cast<size_t>(i)];
+    for (int i = 0; i < n_; ++i) dv[i] *= inverse_mass_[static_cast<size_t>(i)];
     if (pitch_) {
       const double theta = state[static_cast<size_t>(2 * n_)];
       const double omega = state[static_cast<size_t>(2 * n_ + 1)];
@@ -247,6 +249,7 @@ class LumpedPantograph final : public Pantograph {
   double contact_stiffness_ = 0.0;
   double stop_stiffness_;
   std::vector<double> mass_;
+  std::vector<double> inverse_mass_;  ///< 1/kg: the rates multiply (a division is long)
   std::vector<std::string> names_;
   std::vector<Link> links_;
   std::vector<Strip> strips_;

@@ -66,6 +66,22 @@ struct Kernels {
   /// (one vector chain instead of one scalar chain of `terms` dependent steps).
   void (*mode_shapes)(int rows, int terms, const double* a, double s1, double c1, double* sines,
                       double* out);
+  /// The modal method's RK4 (thesis B.3) on its n-entry state: stage = y + c k (distinct).
+  void (*rk4_stage)(int n, const double* y, double c, const double* k, double* stage);
+  /// y += w (k1 + 2 k2 + 2 k3 + k4), entry by entry in that order. Returns 0 if every new y
+  /// is finite, else NaN (or an infinity).
+  double (*rk4_update)(int n, double w, const double* k1, const double* k2, const double* k3,
+                       const double* k4, double* y);
+  /// The contact wire's motion at one contact point: motion[0] = sum_i shapes[i] z[i],
+  /// motion[1] = sum_i shapes[i] zdot[i] (i < n, the mode shapes there and the modal state).
+  void (*modal_motion)(int n, const double* shapes, const double* z, const double* zdot,
+                       double* motion);
+  /// The modal rates d[z, dz/dt]/dt (2n entries, into rate) for the state z (2n entries) under
+  /// `points` contact forces: rate[i] = z[n + i], rate[n + i] = Q_i / M_i - 2 zeta_i omega_i
+  /// z[n + i] - omega_i^2 z[i], Q_i = sum_c shapes[c n + i] forces[c] (thesis A.8, B.6).
+  void (*modal_rate)(int n, int points, const double* shapes, const double* forces, const double* z,
+                     const double* inverse_mass, const double* two_zeta_omega,
+                     const double* omega_squared, double* rate);
 };
 
 /// The variant for this processor: the widest one it supports, unless the environment

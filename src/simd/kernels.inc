@@ -390,11 +390,84 @@ void mode_shapes(int rows, int terms, const double* a, double s1, double c1, dou
   for (; i < rows; ++i) shape_row(rows, terms, i, a, sines, out);
 }
 
+// ---- the modal method's RK4 (src/simulation/simulation.cpp, modal_dynamics.cpp) ----------
+
+void rk4_stage(int n, const double* __restrict y, double c, const double* __restrict k,
+               double* __restrict stage) {
+  for (int i = 0; i < n; ++i) stage[i] = y[i] + c * k[i];
+}
+
+double rk4_update(int n, double w, const double* __restrict k1, const double* __restrict k2,
+                  const double* __restrict k3, const double* __restrict k4, double* __restrict y) {
+  Vec check{};
+  int i = 0;
+  for (; i + kWidth <= n; i += kWidth) {
+    const Vec sum =
+        load_vec(k1 + i) + 2.0 * load_vec(k2 + i) + 2.0 * load_vec(k3 + i) + load_vec(k4 + i);
+    const Vec next = load_vec(y + i) + w * sum;
+    store_vec(y + i, next);
+    check += next - next;  // 0 where finite, NaN where not
+  }
+  double tail = 0.0;
+  for (; i < n; ++i) {
+    y[i] = y[i] + w * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    tail += y[i] - y[i];
+  }
+  for (int j = 0; j < kWidth; ++j) tail += check[j];
+  return tail;
+}
+
+void modal_motion(int n, const double* __restrict shapes, const double* __restrict z,
+                  const double* __restrict zdot, double* __restrict motion) {
+  Vec h{};
+  Vec v{};
+  int i = 0;
+  for (; i + kWidth <= n; i += kWidth) {
+    const Vec phi = load_vec(shapes + i);
+    h += phi * load_vec(z + i);
+    v += phi * load_vec(zdot + i);
+  }
+  double height = 0.0;
+  double velocity = 0.0;
+  for (int j = 0; j < kWidth; ++j) {
+    height += h[j];
+    velocity += v[j];
+  }
+  for (; i < n; ++i) {
+    height += shapes[i] * z[i];
+    velocity += shapes[i] * zdot[i];
+  }
+  motion[0] = height;
+  motion[1] = velocity;
+}
+
+void modal_rate(int n, int points, const double* __restrict shapes, const double* __restrict forces,
+                const double* __restrict z, const double* __restrict inverse_mass,
+                const double* __restrict two_zeta_omega, const double* __restrict omega_squared,
+                double* __restrict rate) {
+  const double* zdot = z + n;
+  double* rate_zdot = rate + n;
+  for (int i = 0; i < n; ++i) {
+    rate[i] = zdot[i];
+    rate_zdot[i] = 0.0;
+  }
+  for (int c = 0; c < points; ++c) {
+    const double* column = shapes + static_cast<long>(c) * n;
+    const double f = forces[c];
+    for (int i = 0; i < n; ++i) rate_zdot[i] += column[i] * f;
+  }
+  for (int i = 0; i < n; ++i) {
+    rate_zdot[i] =
+        rate_zdot[i] * inverse_mass[i] - two_zeta_omega[i] * zdot[i] - omega_squared[i] * z[i];
+  }
+}
+
 }  // namespace
 
 const Kernels& kernels() {
-  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,   &lane_solve,      &spike_correct,
-                         &lane_product,      &correct, &correct_predict, &mode_shapes};
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,      &lane_solve,      &spike_correct,
+                         &lane_product,      &correct,    &correct_predict, &mode_shapes,
+                         &rk4_stage,         &rk4_update, &modal_motion,    &modal_rate};
   return k;
 }
 

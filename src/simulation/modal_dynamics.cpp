@@ -105,10 +105,10 @@ ModalDynamics make_modal_dynamics(const ModalLine& line,
     for (int m = 0; m < M; ++m) d.snapshot_sines(k, m) = s[static_cast<size_t>(m)];
   }
   const int num_supports = static_cast<int>(support_positions.size());
-  d.support_shapes.resize(num_supports, d.num_modes);
+  d.support_shapes.resize(d.num_modes, num_supports);
   for (int j = 0; j < num_supports; ++j) {
     for (int i = 0; i < d.num_modes; ++i) {
-      d.support_shapes(j, i) =
+      d.support_shapes(i, j) =
           modes.shape(i, modes.contact_wire, support_positions[static_cast<size_t>(j)]);
     }
   }
@@ -137,6 +137,23 @@ void ModalDynamics::locate(double x, int point, ModalScratch& s) const {
   const double theta = std::numbers::pi * x / length;
   simd::simd_kernels().mode_shapes(num_modes, sine_terms, contact_coefficients.data(),
                                    std::sin(theta), std::cos(theta), s.sines.data(), load);
+}
+
+void ModalDynamics::contact_motion(const Eigen::VectorXd& y, int point, const ModalScratch& s,
+                                   double& height, double& velocity) const {
+  double motion[2];
+  simd::simd_kernels().modal_motion(num_modes, s.load.col(point).data(), y.data(),
+                                    y.data() + num_modes, motion);
+  height = motion[0];
+  velocity = motion[1];
+}
+
+void ModalDynamics::rate(const Eigen::VectorXd& y, const ModalScratch& s,
+                         const Eigen::VectorXd& forces, Eigen::VectorXd& dy) const {
+  // M_i z'' + 2 zeta_i omega_i M_i z' + omega_i^2 M_i z = Q_i, Q_i = sum_c F_c phi_i(x_c)  (A.8, B.6)
+  simd::simd_kernels().modal_rate(num_modes, static_cast<int>(s.load.cols()), s.load.data(),
+                                  forces.data(), y.data(), inverse_modal_mass.data(),
+                                  two_zeta_omega.data(), omega_squared.data(), dy.data());
 }
 
 void ModalDynamics::wire_shape(const Eigen::VectorXd& y, int wire, ModalScratch& s,

@@ -19,6 +19,7 @@
 #include <memory>
 #include <numbers>
 
+#include "../simd/kernels.hpp"
 #include "pantosim/error.hpp"
 
 namespace pantosim {
@@ -359,18 +360,22 @@ void step_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) {
   const double t = run_time(m, d);
   const double h = m.schedule.time_step;
   if (drive_actuators(m, d)) evaluate(m, line, ls, d, t, d.state, s.k1);
-  s.stage = d.state + (0.5 * h) * s.k1;
+  const simd::Kernels& kernels = simd::simd_kernels();
+  const int n = static_cast<int>(d.state.size());
+  double* y = d.state.data();
+  kernels.rk4_stage(n, y, 0.5 * h, s.k1.data(), s.stage.data());
   evaluate(m, line, ls, d, t + 0.5 * h, s.stage, s.k2);
-  s.stage = d.state + (0.5 * h) * s.k2;
+  kernels.rk4_stage(n, y, 0.5 * h, s.k2.data(), s.stage.data());
   evaluate(m, line, ls, d, t + 0.5 * h, s.stage, s.k3);
-  s.stage = d.state + h * s.k3;
+  kernels.rk4_stage(n, y, h, s.k3.data(), s.stage.data());
   // The last stage at the next step's time as run_time() gives it (not t + h, which may differ
   // in the last bit): the contact points located there serve the next step's first stage too.
   evaluate(m, line, ls, d, m.schedule.time(d.step_index + 1), s.stage, s.k4);
-  d.state += (h / 6.0) * (s.k1 + 2.0 * s.k2 + 2.0 * s.k3 + s.k4);
+  const double finite =
+      kernels.rk4_update(n, h / 6.0, s.k1.data(), s.k2.data(), s.k3.data(), s.k4.data(), y);
   ++d.step_index;
   ++d.statistics.steps;
-  if (!d.state.allFinite()) non_finite(run_time(m, d), d.step_index);
+  if (finite != 0.0) non_finite(run_time(m, d), d.step_index);
   observe_explicit(m, line, d);
 }
 

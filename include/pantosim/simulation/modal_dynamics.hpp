@@ -54,7 +54,7 @@ struct ModalDynamics {
   Eigen::VectorXd omega_squared;         ///< 1/s^2, N
   Eigen::VectorXd two_zeta_omega;        ///< 1/s, N, 2 zeta_i omega_i
   Eigen::MatrixXd snapshot_sines;        ///< snapshot points x M, sines at the snapshot points
-  Eigen::MatrixXd support_shapes;        ///< supports x N, contact-wire mode shapes at the supports
+  Eigen::MatrixXd support_shapes;        ///< N x supports, contact-wire mode shapes at the supports
 
   /// Length of the modal state [z, dz/dt]: 2 N.
   int state_size() const { return 2 * num_modes; }
@@ -80,49 +80,8 @@ struct ModalDynamics {
                   std::span<double> out) const;
 };
 
-// The per-evaluation functions but locate() are inline: the run loop calls them at every RK4
-// stage (locate() mostly finds its point already located).
-
-inline void ModalDynamics::contact_motion(const Eigen::VectorXd& y, int point,
-                                          const ModalScratch& s, double& height,
-                                          double& velocity) const {
-  const int N = num_modes;
-  const double* load = s.load.col(point).data();
-  const double* z = y.data();
-  // Eigen's packet reductions: the products are independent, one chain of N adds is not.
-  const Eigen::Map<const Eigen::VectorXd> shapes(load, N);
-  height = shapes.dot(Eigen::Map<const Eigen::VectorXd>(z, N));
-  velocity = shapes.dot(Eigen::Map<const Eigen::VectorXd>(z + N, N));
-}
-
-inline void ModalDynamics::rate(const Eigen::VectorXd& y, const ModalScratch& s,
-                                const Eigen::VectorXd& forces, Eigen::VectorXd& dy) const {
-  // M_i z'' + 2 zeta_i omega_i M_i z' + omega_i^2 M_i z = Q_i, Q_i = sum_c F_c phi_i(x_c)  (A.8, B.6)
-  // Plain loops: N is tens and the points are few, sizes at which a general product costs more
-  // in its dispatch than in its arithmetic.
-  const int N = num_modes;
-  const int C = static_cast<int>(s.load.cols());
-  const double* z = y.data();
-  const double* zdot = z + N;
-  double* rate_z = dy.data();
-  double* rate_zdot = rate_z + N;
-  for (int i = 0; i < N; ++i) {
-    rate_z[i] = zdot[i];
-    rate_zdot[i] = 0.0;
-  }
-  const double* column = s.load.data();
-  for (int c = 0; c < C; ++c, column += N) {
-    const double f = forces[c];
-    for (int i = 0; i < N; ++i) rate_zdot[i] += column[i] * f;
-  }
-  for (int i = 0; i < N; ++i) {
-    rate_zdot[i] = rate_zdot[i] * inverse_modal_mass[i] - two_zeta_omega[i] * zdot[i] -
-                   omega_squared[i] * z[i];
-  }
-}
-
 inline double ModalDynamics::support_uplift(const Eigen::VectorXd& y, int support) const {
-  return support_shapes.row(support).dot(y.head(num_modes));
+  return support_shapes.col(support).dot(y.head(num_modes));
 }
 
 /// The constants of a modal run on `line`, sampling snapshots at `snapshot_positions` and the
