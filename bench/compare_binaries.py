@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Before/after timing of two builds of pantosim_bench in one sitting.
 
-Runs the two binaries in alternation (A, B, A, B, ...) so that both see the same state of the
-machine, each round with Google Benchmark's repetitions, and prints a Markdown table: per
-benchmark the median over all rounds of each binary's per-iteration wall time and the ratio
-after / before. Benchmarks only one binary has are listed apart.
+Runs the two binaries in alternation (A B, B A, A B, ...) so that both see the same state of
+the machine and neither always runs first, each round with Google Benchmark's repetitions, and
+prints a Markdown table: per benchmark the median over all rounds of each binary's
+per-iteration wall time, the ratio after / before, and the range and median of the rounds' own
+ratios (the spread shows the noise; compare a binary with itself to see it alone). Benchmarks
+only one binary has are listed apart.
 
     bench/compare_binaries.py BEFORE_BIN AFTER_BIN [--filter REGEX] [--rounds 3]
         [--repetitions 3] [--env NAME=VALUE ...] [--after-env NAME=VALUE ...] [--taskset CPU]
@@ -71,21 +73,32 @@ def main(argv: list[str] | None = None) -> int:
         after_env[name] = value
     before: dict[str, list[float]] = {}
     after: dict[str, list[float]] = {}
+    ratios: dict[str, list[float]] = {}
+    runs = ((args.before, before, env), (args.after, after, after_env))
     for r in range(args.rounds):
-        for binary, into, binary_env in ((args.before, before, env),
-                                         (args.after, after, after_env)):
+        # A B, then B A: whichever runs first in a round (after a pause, a build, the other
+        # binary) is not always the same one.
+        medians: list[dict[str, float]] = [{}, {}]
+        for k in ((0, 1) if r % 2 == 0 else (1, 0)):
+            binary, into, binary_env = runs[k]
             for name, values in run_once(binary, args.filter, args.repetitions, binary_env,
                                          args.taskset).items():
                 into.setdefault(name, []).extend(values)
+                medians[k][name] = statistics.median(values)
+        for name, b in medians[0].items():
+            if name in medians[1]:
+                ratios.setdefault(name, []).append(medians[1][name] / b)
         print(f"round {r + 1} of {args.rounds} done", file=sys.stderr)
-    print("| benchmark | before (median) | after (median) | after / before |")
-    print("|---|---|---|---|")
+    print("| benchmark | before (median) | after (median) | after / before | per-round ratios |")
+    print("|---|---|---|---|---|")
     for name in before:
         if name not in after:
             continue
         b = statistics.median(before[name])
         a = statistics.median(after[name])
-        print(f"| `{name}` | {show(b)} | {show(a)} | {a / b:.3f} |")
+        spread = sorted(ratios.get(name, []))
+        rounds = f"{spread[0]:.3f} .. {spread[-1]:.3f}, median {statistics.median(spread):.3f}"
+        print(f"| `{name}` | {show(b)} | {show(a)} | {a / b:.3f} | {rounds} |")
     only_before = [n for n in before if n not in after]
     only_after = [n for n in after if n not in before]
     if only_before:

@@ -445,18 +445,26 @@ void modal_rate(int n, int points, const double* __restrict shapes, const double
                 const double* __restrict z, const double* __restrict inverse_mass,
                 const double* __restrict two_zeta_omega, const double* __restrict omega_squared,
                 double* __restrict rate) {
+  // Q_i into rate_zdot, then the rates in one pass (no loop that only copies or clears, which
+  // the compiler makes a library call).
   const double* zdot = z + n;
   double* rate_zdot = rate + n;
-  for (int i = 0; i < n; ++i) {
-    rate[i] = zdot[i];
-    rate_zdot[i] = 0.0;
+  if (points == 0) {
+    for (int i = 0; i < n; ++i) {
+      rate[i] = zdot[i];
+      rate_zdot[i] = -two_zeta_omega[i] * zdot[i] - omega_squared[i] * z[i];
+    }
+    return;
   }
-  for (int c = 0; c < points; ++c) {
+  const double f0 = forces[0];
+  for (int i = 0; i < n; ++i) rate_zdot[i] = shapes[i] * f0;
+  for (int c = 1; c < points; ++c) {
     const double* column = shapes + static_cast<long>(c) * n;
     const double f = forces[c];
     for (int i = 0; i < n; ++i) rate_zdot[i] += column[i] * f;
   }
   for (int i = 0; i < n; ++i) {
+    rate[i] = zdot[i];
     rate_zdot[i] =
         rate_zdot[i] * inverse_mass[i] - two_zeta_omega[i] * zdot[i] - omega_squared[i] * z[i];
   }
