@@ -1,7 +1,7 @@
 file(GLOB_RECURSE PANTOSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pantosim ${PANTOSIM_SOURCES})
 
-# The FE step's hot loops (simd/) are compiled once per x86-64 instruction-set level
+# The FE and modal steps' hot loops (simd/) are compiled once per x86-64 instruction-set level
 # and chosen at run time (docs/fe-model.md, "Speed"); elsewhere only the baseline variant is
 # built and the other two files compile to the baseline code.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -1,7 +1,8 @@
 #pragma once
-// Hot loops of the FE time step, compiled once per instruction set (kernels_baseline.cpp,
-// kernels_avx2.cpp, kernels_avx512.cpp include kernels.inc) and chosen at run time by
-// simd_kernels() from what the processor supports (docs/fe-model.md, "Speed"). Internal to
+// Hot loops of the FE time step and of the modal method's RK4 step, compiled once per
+// instruction set (kernels_baseline.cpp, kernels_avx2.cpp, kernels_avx512.cpp include
+// kernels.inc) and chosen at run time by simd_kernels() from what the processor supports
+// (docs/fe-model.md, "Speed"; docs/model.md, section 3). Internal to
 // the library; the kernel files include no other header, so that no inline function compiled
 // for a newer instruction set can be picked by the linker for baseline code.
 
@@ -66,9 +67,7 @@ struct Kernels {
   /// (one vector chain instead of one scalar chain of `terms` dependent steps).
   void (*mode_shapes)(int rows, int terms, const double* a, double s1, double c1, double* sines,
                       double* out);
-  /// The modal method's RK4 (thesis B.3) on its n-entry state: stage = y + c k (distinct).
-  void (*rk4_stage)(int n, const double* y, double c, const double* k, double* stage);
-  /// y += w (k1 + 2 k2 + 2 k3 + k4), entry by entry in that order. Returns 0 if every new y
+  /// The modal method's RK4 (thesis B.3) on its n-entry state: y += w (k1 + 2 k2 + 2 k3 + k4), entry by entry in that order. Returns 0 if every new y
   /// is finite, else NaN (or an infinity).
   double (*rk4_update)(int n, double w, const double* k1, const double* k2, const double* k3,
                        const double* k4, double* y);
@@ -82,6 +81,11 @@ struct Kernels {
   void (*modal_rate)(int n, int points, const double* shapes, const double* forces, const double* z,
                      const double* inverse_mass, const double* two_zeta_omega,
                      const double* omega_squared, double* rate);
+  /// RK4's stage = y + c k (distinct) on a run state whose first 2 `modes` entries are the
+  /// modal [z, dz/dt], and at once the wire's motion at `points` contact points for that stage: motion[2p], motion[2p+1]
+  /// = modal_motion(modes, shapes + p modes, stage, stage + modes) (the same sums in the same order).
+  void (*rk4_stage_motion)(int n, const double* y, double c, const double* k, double* stage,
+                           int modes, int points, const double* shapes, double* motion);
 };
 
 /// The variant for this processor: the widest one it supports, unless the environment

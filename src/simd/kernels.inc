@@ -417,8 +417,10 @@ double rk4_update(int n, double w, const double* __restrict k1, const double* __
   return tail;
 }
 
-void modal_motion(int n, const double* __restrict shapes, const double* __restrict z,
-                  const double* __restrict zdot, double* __restrict motion) {
+// sum_i shapes[i] z[i] and sum_i shapes[i] zdot[i], i < n, into motion[0] and motion[1]:
+// kWidth partial sums each, added in lane order, then the last n % kWidth terms.
+inline void motion_at(int n, const double* __restrict shapes, const double* __restrict z,
+                      const double* __restrict zdot, double* __restrict motion) {
   Vec h{};
   Vec v{};
   int i = 0;
@@ -439,6 +441,56 @@ void modal_motion(int n, const double* __restrict shapes, const double* __restri
   }
   motion[0] = height;
   motion[1] = velocity;
+}
+
+void modal_motion(int n, const double* __restrict shapes, const double* __restrict z,
+                  const double* __restrict zdot, double* __restrict motion) {
+  motion_at(n, shapes, z, zdot, motion);
+}
+
+void rk4_stage_motion(int n, const double* __restrict y, double c, const double* __restrict k,
+                      double* __restrict stage, int modes, int points,
+                      const double* __restrict shapes, double* __restrict motion) {
+  if (points == 0 || 2 * modes > n) {
+    rk4_stage(n, y, c, k, stage);
+    for (int p = 0; p < points; ++p) {
+      motion_at(modes, shapes + static_cast<long>(p) * modes, stage, stage + modes, motion + 2 * p);
+    }
+    return;
+  }
+  // The stage's modal entries and the first point's sums in one pass (the sums in motion_at's
+  // order, so the same to the bit as modal_motion on the stage), then the other entries and
+  // points.
+  Vec h{};
+  Vec v{};
+  int i = 0;
+  for (; i + kWidth <= modes; i += kWidth) {
+    const Vec z = load_vec(y + i) + c * load_vec(k + i);
+    const Vec zdot = load_vec(y + modes + i) + c * load_vec(k + modes + i);
+    store_vec(stage + i, z);
+    store_vec(stage + modes + i, zdot);
+    const Vec phi = load_vec(shapes + i);
+    h += phi * z;
+    v += phi * zdot;
+  }
+  double height = 0.0;
+  double velocity = 0.0;
+  for (int j = 0; j < kWidth; ++j) {
+    height += h[j];
+    velocity += v[j];
+  }
+  for (; i < modes; ++i) {
+    stage[i] = y[i] + c * k[i];
+    stage[modes + i] = y[modes + i] + c * k[modes + i];
+    height += shapes[i] * stage[i];
+    velocity += shapes[i] * stage[modes + i];
+  }
+  motion[0] = height;
+  motion[1] = velocity;
+  for (int r = 2 * modes; r < n; ++r) stage[r] = y[r] + c * k[r];
+  for (int p = 1; p < points; ++p) {
+    motion_at(modes, shapes + static_cast<long>(p) * modes, stage, stage + modes, motion + 2 * p);
+  }
 }
 
 void modal_rate(int n, int points, const double* __restrict shapes, const double* __restrict forces,
@@ -473,9 +525,9 @@ void modal_rate(int n, int points, const double* __restrict shapes, const double
 }  // namespace
 
 const Kernels& kernels() {
-  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,      &lane_solve,      &spike_correct,
-                         &lane_product,      &correct,    &correct_predict, &mode_shapes,
-                         &rk4_stage,         &rk4_update, &modal_motion,    &modal_rate};
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,        &lane_solve,      &spike_correct,
+                         &lane_product,      &correct,      &correct_predict, &mode_shapes,
+                         &rk4_update,        &modal_motion, &modal_rate,      &rk4_stage_motion};
   return k;
 }
 

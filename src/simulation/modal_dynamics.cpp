@@ -120,6 +120,7 @@ ModalScratch ModalDynamics::make_scratch(int num_points) const {
   s.sines = Eigen::VectorXd::Zero((sine_terms + 3) / 4 * 4);
   s.load = Eigen::MatrixXd::Zero(num_modes, num_points);
   s.located_at = Eigen::VectorXd::Constant(num_points, std::numeric_limits<double>::quiet_NaN());
+  s.motion = Eigen::VectorXd::Zero(2 * num_points);
   s.snapshot_work = Eigen::VectorXd::Zero(sine_terms);
   return s;
 }
@@ -146,6 +147,13 @@ void ModalDynamics::contact_motion(const Eigen::VectorXd& y, int point, const Mo
                                     y.data() + num_modes, motion);
   height = motion[0];
   velocity = motion[1];
+}
+
+void ModalDynamics::stage(const Eigen::VectorXd& y, double c, const Eigen::VectorXd& k,
+                          Eigen::VectorXd& stage, ModalScratch& s) const {
+  simd::simd_kernels().rk4_stage_motion(static_cast<int>(y.size()), y.data(), c, k.data(),
+                                        stage.data(), num_modes, static_cast<int>(s.load.cols()),
+                                        s.load.data(), s.motion.data());
 }
 
 void ModalDynamics::rate(const Eigen::VectorXd& y, const ModalScratch& s,

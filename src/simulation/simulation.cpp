@@ -304,21 +304,32 @@ bool drive_actuators(const RunModel& m, RunData& d) {
 
 // ---- explicit scheme (modal: RK4 on [modal state, pantograph states]) ---------------------
 
+/// m, where contact point c is when the leading pantograph is at `leading`.
+double point_position(const RunModel& m, double leading, int c) {
+  return leading - m.contacts.offset[static_cast<size_t>(c)];
+}
+
 /// f(t, y) into dy: the wire's motion at every contact point, the contact forces, the
-/// pantographs' and the wire's rates (thesis A.8 with B.5/B.6 forcing).
+/// pantographs' and the wire's rates (thesis A.8 with B.5/B.6 forcing). `moved`: the points
+/// are located at t and the wire's motion there for y is in ls.motion (ModalDynamics::stage).
 void evaluate(const RunModel& m, const ModalDynamics& line, ModalScratch& ls, RunData& d, double t,
-              const Eigen::VectorXd& y, Eigen::VectorXd& dy) {
+              const Eigen::VectorXd& y, Eigen::VectorXd& dy, bool moved = false) {
   const double leading = m.schedule.leading_position(t);
   const ContactLayout& cl = m.contacts;
   for (size_t p = 0; p < m.pantographs.size(); ++p) {
     const Pantograph& panto = *m.pantographs[p].dynamics;
     const std::span<const double> state = pantograph_state(m, y, p);
     for (int c = cl.first_point[p]; c < cl.first_point[p + 1]; ++c) {
-      const double x = leading - cl.offset[static_cast<size_t>(c)];
-      line.locate(x, c, ls);
+      const double x = point_position(m, leading, c);
       double height = 0.0;
       double velocity = 0.0;
-      line.contact_motion(y, c, ls, height, velocity);
+      if (moved) {
+        height = ls.motion(2 * c);
+        velocity = ls.motion(2 * c + 1);
+      } else {
+        line.locate(x, c, ls);
+        line.contact_motion(y, c, ls, height, velocity);
+      }
       const double surface =
           m.surface_offsets
               ? surface_at(m, x >= 0.0 && x <= line.length ? m.contact_wires.front() : -1, x) -
@@ -360,19 +371,28 @@ void step_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) {
   const double t = run_time(m, d);
   const double h = m.schedule.time_step;
   if (drive_actuators(m, d)) evaluate(m, line, ls, d, t, d.state, s.k1);
-  const simd::Kernels& kernels = simd::simd_kernels();
+  // Each stage is formed with the wire's motion at the contact points (located first), in one
+  // pass. The last stage at the next step's time as run_time() gives it (not t + h, which may
+  // differ in the last bit): the points located there serve the next step's first stage too.
+  const double t_mid = t + 0.5 * h;
+  const double t_next = m.schedule.time(d.step_index + 1);
+  const auto locate_at = [&](double time) {
+    const double leading = m.schedule.leading_position(time);
+    for (int c = 0; c < m.contacts.num_points(); ++c) {
+      line.locate(point_position(m, leading, c), c, ls);
+    }
+  };
+  locate_at(t_mid);
+  line.stage(d.state, 0.5 * h, s.k1, s.stage, ls);
+  evaluate(m, line, ls, d, t_mid, s.stage, s.k2, true);
+  line.stage(d.state, 0.5 * h, s.k2, s.stage, ls);
+  evaluate(m, line, ls, d, t_mid, s.stage, s.k3, true);
+  locate_at(t_next);
+  line.stage(d.state, h, s.k3, s.stage, ls);
+  evaluate(m, line, ls, d, t_next, s.stage, s.k4, true);
   const int n = static_cast<int>(d.state.size());
-  double* y = d.state.data();
-  kernels.rk4_stage(n, y, 0.5 * h, s.k1.data(), s.stage.data());
-  evaluate(m, line, ls, d, t + 0.5 * h, s.stage, s.k2);
-  kernels.rk4_stage(n, y, 0.5 * h, s.k2.data(), s.stage.data());
-  evaluate(m, line, ls, d, t + 0.5 * h, s.stage, s.k3);
-  kernels.rk4_stage(n, y, h, s.k3.data(), s.stage.data());
-  // The last stage at the next step's time as run_time() gives it (not t + h, which may differ
-  // in the last bit): the contact points located there serve the next step's first stage too.
-  evaluate(m, line, ls, d, m.schedule.time(d.step_index + 1), s.stage, s.k4);
-  const double finite =
-      kernels.rk4_update(n, h / 6.0, s.k1.data(), s.k2.data(), s.k3.data(), s.k4.data(), y);
+  const double finite = simd::simd_kernels().rk4_update(n, h / 6.0, s.k1.data(), s.k2.data(),
+                                                        s.k3.data(), s.k4.data(), d.state.data());
   ++d.step_index;
   ++d.statistics.steps;
   if (finite != 0.0) non_finite(run_time(m, d), d.step_index);

@@ -39,6 +39,7 @@ struct ModalScratch {
   Eigen::VectorXd sines;          ///< M rounded up to 4: sine terms at one position
   Eigen::MatrixXd load;           ///< N x points, mode shapes at each contact point
   Eigen::VectorXd located_at;     ///< m per point: where its column of `load` was made (NaN: none)
+  Eigen::VectorXd motion;         ///< 2 per point: wire height (m) and velocity (m/s) by stage()
   Eigen::VectorXd snapshot_work;  ///< M, modal sum per wire for a snapshot
 };
 
@@ -69,6 +70,11 @@ struct ModalDynamics {
   /// by locate()) for the modal state `y`.
   void contact_motion(const Eigen::VectorXd& y, int point, const ModalScratch& scratch,
                       double& height, double& velocity) const;
+  /// stage = y + c k for a run state `y` whose head is the modal state (RK4's stage), and at
+  /// once the contact wire's motion at every located point for it into scratch.motion (as
+  /// contact_motion() on the stage gives: the same sums in the same order).
+  void stage(const Eigen::VectorXd& y, double c, const Eigen::VectorXd& k, Eigen::VectorXd& stage,
+             ModalScratch& scratch) const;
   /// d[z, dz/dt]/dt into the head of `dy` under `forces` (N, one per located contact point):
   /// M_i z_i'' + 2 zeta_i omega_i M_i z_i' + omega_i^2 M_i z_i = sum_c F_c phi_i(x_c) (A.8, B.6).
   void rate(const Eigen::VectorXd& y, const ModalScratch& scratch, const Eigen::VectorXd& forces,
