@@ -67,8 +67,8 @@ struct Kernels {
   /// (one vector chain instead of one scalar chain of `terms` dependent steps).
   void (*mode_shapes)(int rows, int terms, const double* a, double s1, double c1, double* sines,
                       double* out);
-  /// The modal method's RK4 (thesis B.3) on its n-entry state: y += w (k1 + 2 k2 + 2 k3 + k4), entry by entry in that order. Returns 0 if every new y
-  /// is finite, else NaN (or an infinity).
+  /// The modal method's RK4 (thesis B.3) on its n-entry state: y += w (k1 + 2 k2 + 2 k3 + k4),
+  /// entry by entry in that order. Returns 0 if every new y is finite, else NaN.
   double (*rk4_update)(int n, double w, const double* k1, const double* k2, const double* k3,
                        const double* k4, double* y);
   /// The contact wire's motion at one contact point: motion[0] = sum_i shapes[i] z[i],
@@ -81,9 +81,10 @@ struct Kernels {
   void (*modal_rate)(int n, int points, const double* shapes, const double* forces, const double* z,
                      const double* inverse_mass, const double* two_zeta_omega,
                      const double* omega_squared, double* rate);
-  /// RK4's stage = y + c k (distinct) on a run state whose first 2 `modes` entries are the
-  /// modal [z, dz/dt], and at once the wire's motion at `points` contact points for that stage: motion[2p], motion[2p+1]
-  /// = modal_motion(modes, shapes + p modes, stage, stage + modes) (the same sums in the same order).
+  /// RK4's stage = y + c k (distinct) on a run state whose first 2 `modes` <= n entries are the
+  /// modal [z, dz/dt], and at once the wire's motion at `points` contact points for that
+  /// stage: motion[2p], motion[2p + 1] = modal_motion(modes, shapes + p modes, stage,
+  /// stage + modes) (the same sums in the same order).
   void (*rk4_stage_motion)(int n, const double* y, double c, const double* k, double* stage,
                            int modes, int points, const double* shapes, double* motion);
 };

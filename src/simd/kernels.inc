@@ -392,11 +392,6 @@ void mode_shapes(int rows, int terms, const double* a, double s1, double c1, dou
 
 // ---- the modal method's RK4 (src/simulation/simulation.cpp, modal_dynamics.cpp) ----------
 
-void rk4_stage(int n, const double* __restrict y, double c, const double* __restrict k,
-               double* __restrict stage) {
-  for (int i = 0; i < n; ++i) stage[i] = y[i] + c * k[i];
-}
-
 double rk4_update(int n, double w, const double* __restrict k1, const double* __restrict k2,
                   const double* __restrict k3, const double* __restrict k4, double* __restrict y) {
   Vec check{};
@@ -451,16 +446,12 @@ void modal_motion(int n, const double* __restrict shapes, const double* __restri
 void rk4_stage_motion(int n, const double* __restrict y, double c, const double* __restrict k,
                       double* __restrict stage, int modes, int points,
                       const double* __restrict shapes, double* __restrict motion) {
-  if (points == 0 || 2 * modes > n) {
-    rk4_stage(n, y, c, k, stage);
-    for (int p = 0; p < points; ++p) {
-      motion_at(modes, shapes + static_cast<long>(p) * modes, stage, stage + modes, motion + 2 * p);
-    }
+  if (points == 0) {  // no shapes to read
+    for (int r = 0; r < n; ++r) stage[r] = y[r] + c * k[r];
     return;
   }
   // The stage's modal entries and the first point's sums in one pass (the sums in motion_at's
-  // order, so the same to the bit as modal_motion on the stage), then the other entries and
-  // points.
+  // order), then the other entries and points.
   Vec h{};
   Vec v{};
   int i = 0;
