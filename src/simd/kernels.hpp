@@ -31,17 +31,6 @@ struct StepPass {
   double* base;  // S0 a1 (correct), then the next right-hand side without the sparse loads
 };
 
-/// The modal rates' terms (thesis A.8, B.6): `modes` modes forced through their shapes at
-/// `points` contact points (shapes[c modes + i], column c for point c), and their constants.
-struct ModalRateTerms {
-  int modes = 0;
-  int points = 0;
-  const double* shapes = nullptr;
-  const double* inverse_mass = nullptr;    // 1 / M_i
-  const double* two_zeta_omega = nullptr;  // 2 zeta_i omega_i
-  const double* omega_squared = nullptr;   // omega_i^2
-};
-
 /// One instruction-set variant of the kernels.
 struct Kernels {
   const char* name;  ///< "baseline", "avx2" or "avx512"
@@ -78,6 +67,10 @@ struct Kernels {
   /// (one vector chain instead of one scalar chain of `terms` dependent steps).
   void (*mode_shapes)(int rows, int terms, const double* a, double s1, double c1, double* sines,
                       double* out);
+  /// The modal method's RK4 (thesis B.3) on its n-entry state: y += w (k1 + 2 k2 + 2 k3 + k4),
+  /// entry by entry in that order. Returns 0 if every new y is finite, else NaN.
+  double (*rk4_update)(int n, double w, const double* k1, const double* k2, const double* k3,
+                       const double* k4, double* y);
   /// The contact wire's motion at one contact point: motion[0] = sum_i shapes[i] z[i],
   /// motion[1] = sum_i shapes[i] zdot[i] (i < n, the mode shapes there and the modal state).
   void (*modal_motion)(int n, const double* shapes, const double* z, const double* zdot,
@@ -94,21 +87,6 @@ struct Kernels {
   /// stage + modes) (the same sums in the same order).
   void (*rk4_stage_motion)(int n, const double* y, double c, const double* k, double* stage,
                            int modes, int points, const double* shapes, double* motion);
-  /// RK4 from one stage to the next, in one pass: the modal part of k (its first 2 modes
-  /// entries) = the modal rates of the stage x under `forces` (as modal_rate; the rest of k,
-  /// the pantographs' rates, is given), then next = y + c k on all n entries, and the wire's
-  /// motion for `next` at the points whose mode shapes are `next_shapes` into motion (as
-  /// rk4_stage_motion). x, k, y and next distinct.
-  void (*rk4_rate_stage)(const ModalRateTerms& terms, const double* forces, const double* x, int n,
-                         double* k, const double* y, double c, double* next,
-                         const double* next_shapes, double* motion);
-  /// RK4's last stage and its update, in one pass: k4's modal part for the stage x as above,
-  /// then y += w (k1 + 2 k2 + 2 k3 + k4) entry by entry in that order, and the wire's motion
-  /// for the new y at the points of terms.shapes (the last stage's) into motion. Returns 0 if
-  /// every new y is finite, else NaN. x, the k and y distinct.
-  double (*rk4_rate_update)(const ModalRateTerms& terms, const double* forces, const double* x,
-                            int n, const double* k1, const double* k2, const double* k3, double* k4,
-                            double w, double* y, double* motion);
 };
 
 /// The variant for this processor: the widest one it supports, unless the environment

@@ -392,6 +392,26 @@ void mode_shapes(int rows, int terms, const double* a, double s1, double c1, dou
 
 // ---- the modal method's RK4 (src/simulation/simulation.cpp, modal_dynamics.cpp) ----------
 
+double rk4_update(int n, double w, const double* __restrict k1, const double* __restrict k2,
+                  const double* __restrict k3, const double* __restrict k4, double* __restrict y) {
+  Vec check{};
+  int i = 0;
+  for (; i + kWidth <= n; i += kWidth) {
+    const Vec sum =
+        load_vec(k1 + i) + 2.0 * load_vec(k2 + i) + 2.0 * load_vec(k3 + i) + load_vec(k4 + i);
+    const Vec next = load_vec(y + i) + w * sum;
+    store_vec(y + i, next);
+    check += next - next;  // 0 where finite, NaN where not
+  }
+  double tail = 0.0;
+  for (; i < n; ++i) {
+    y[i] = y[i] + w * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    tail += y[i] - y[i];
+  }
+  for (int j = 0; j < kWidth; ++j) tail += check[j];
+  return tail;
+}
+
 // sum_i shapes[i] z[i] and sum_i shapes[i] zdot[i], i < n, into motion[0] and motion[1]:
 // kWidth partial sums each, added in lane order, then the last n % kWidth terms.
 inline void motion_at(int n, const double* __restrict shapes, const double* __restrict z,
@@ -464,153 +484,6 @@ void rk4_stage_motion(int n, const double* __restrict y, double c, const double*
   }
 }
 
-// Q_i for the kWidth modes from i: sum_c shapes[c modes + i] forces[c] (zero with no points).
-inline Vec forcing(const ModalRateTerms& t, const double* __restrict forces, int i) {
-  if (t.points == 0) return Vec{};
-  Vec q = load_vec(t.shapes + i) * forces[0];
-  for (int c = 1; c < t.points; ++c)
-    q += load_vec(t.shapes + static_cast<long>(c) * t.modes + i) * forces[c];
-  return q;
-}
-inline double forcing_at(const ModalRateTerms& t, const double* __restrict forces, int i) {
-  if (t.points == 0) return 0.0;
-  double q = t.shapes[i] * forces[0];
-  for (int c = 1; c < t.points; ++c) q += t.shapes[static_cast<long>(c) * t.modes + i] * forces[c];
-  return q;
-}
-
-void rk4_rate_stage(const ModalRateTerms& t, const double* __restrict forces,
-                    const double* __restrict x, int n, double* __restrict k,
-                    const double* __restrict y, double c, double* __restrict next,
-                    const double* __restrict next_shapes, double* __restrict motion) {
-  // By blocks of modes: the rates (modal_rate's sums in its order), the next stage's entries
-  // and the first point's motion sums (motion_at's order); then the remaining modes, the
-  // pantographs' entries and the other points.
-  const int N = t.modes;
-  const double* __restrict inverse_mass = t.inverse_mass;
-  const double* __restrict two_zeta_omega = t.two_zeta_omega;
-  const double* __restrict omega_squared = t.omega_squared;
-  const bool points = t.points > 0;
-  Vec h{};
-  Vec v{};
-  int i = 0;
-  for (; i + kWidth <= N; i += kWidth) {
-    const Vec zdot = load_vec(x + N + i);
-    const Vec rate = forcing(t, forces, i) * load_vec(inverse_mass + i) -
-                     load_vec(two_zeta_omega + i) * zdot -
-                     load_vec(omega_squared + i) * load_vec(x + i);
-    store_vec(k + i, zdot);
-    store_vec(k + N + i, rate);
-    const Vec z1 = load_vec(y + i) + c * zdot;
-    const Vec zdot1 = load_vec(y + N + i) + c * rate;
-    store_vec(next + i, z1);
-    store_vec(next + N + i, zdot1);
-    if (points) {
-      const Vec phi = load_vec(next_shapes + i);
-      h += phi * z1;
-      v += phi * zdot1;
-    }
-  }
-  double height = 0.0;
-  double velocity = 0.0;
-  for (int j = 0; j < kWidth; ++j) {
-    height += h[j];
-    velocity += v[j];
-  }
-  for (; i < N; ++i) {
-    const double zdot = x[N + i];
-    const double rate = forcing_at(t, forces, i) * inverse_mass[i] - two_zeta_omega[i] * zdot -
-                        omega_squared[i] * x[i];
-    k[i] = zdot;
-    k[N + i] = rate;
-    next[i] = y[i] + c * zdot;
-    next[N + i] = y[N + i] + c * rate;
-    if (points) {
-      height += next_shapes[i] * next[i];
-      velocity += next_shapes[i] * next[N + i];
-    }
-  }
-  for (int r = 2 * N; r < n; ++r) next[r] = y[r] + c * k[r];
-  if (!points) return;
-  motion[0] = height;
-  motion[1] = velocity;
-  for (int p = 1; p < t.points; ++p) {
-    motion_at(N, next_shapes + static_cast<long>(p) * N, next, next + N, motion + 2 * p);
-  }
-}
-
-double rk4_rate_update(const ModalRateTerms& t, const double* __restrict forces,
-                       const double* __restrict x, int n, const double* __restrict k1,
-                       const double* __restrict k2, const double* __restrict k3,
-                       double* __restrict k4, double w, double* __restrict y,
-                       double* __restrict motion) {
-  // As rk4_rate_stage, with the update y + w (k1 + 2 k2 + 2 k3 + k4) for the next stage.
-  // x - x is 0 where x is finite and NaN where not: the sum of them checks every new entry.
-  const int N = t.modes;
-  const double* __restrict inverse_mass = t.inverse_mass;
-  const double* __restrict two_zeta_omega = t.two_zeta_omega;
-  const double* __restrict omega_squared = t.omega_squared;
-  const bool points = t.points > 0;
-  Vec h{};
-  Vec v{};
-  Vec check{};
-  int i = 0;
-  for (; i + kWidth <= N; i += kWidth) {
-    const Vec zdot = load_vec(x + N + i);
-    const Vec rate = forcing(t, forces, i) * load_vec(inverse_mass + i) -
-                     load_vec(two_zeta_omega + i) * zdot -
-                     load_vec(omega_squared + i) * load_vec(x + i);
-    store_vec(k4 + i, zdot);
-    store_vec(k4 + N + i, rate);
-    const Vec z1 = load_vec(y + i) +
-                   w * (load_vec(k1 + i) + 2.0 * load_vec(k2 + i) + 2.0 * load_vec(k3 + i) + zdot);
-    const Vec zdot1 = load_vec(y + N + i) + w * (load_vec(k1 + N + i) + 2.0 * load_vec(k2 + N + i) +
-                                                 2.0 * load_vec(k3 + N + i) + rate);
-    store_vec(y + i, z1);
-    store_vec(y + N + i, zdot1);
-    check += (z1 - z1) + (zdot1 - zdot1);
-    if (points) {
-      const Vec phi = load_vec(t.shapes + i);
-      h += phi * z1;
-      v += phi * zdot1;
-    }
-  }
-  double height = 0.0;
-  double velocity = 0.0;
-  for (int j = 0; j < kWidth; ++j) {
-    height += h[j];
-    velocity += v[j];
-  }
-  double tail = 0.0;
-  for (; i < N; ++i) {
-    const double zdot = x[N + i];
-    const double rate = forcing_at(t, forces, i) * inverse_mass[i] - two_zeta_omega[i] * zdot -
-                        omega_squared[i] * x[i];
-    k4[i] = zdot;
-    k4[N + i] = rate;
-    y[i] = y[i] + w * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + zdot);
-    y[N + i] = y[N + i] + w * (k1[N + i] + 2.0 * k2[N + i] + 2.0 * k3[N + i] + rate);
-    tail += (y[i] - y[i]) + (y[N + i] - y[N + i]);
-    if (points) {
-      height += t.shapes[i] * y[i];
-      velocity += t.shapes[i] * y[N + i];
-    }
-  }
-  for (int r = 2 * N; r < n; ++r) {
-    y[r] = y[r] + w * (k1[r] + 2.0 * k2[r] + 2.0 * k3[r] + k4[r]);
-    tail += y[r] - y[r];
-  }
-  for (int j = 0; j < kWidth; ++j) tail += check[j];
-  if (points) {
-    motion[0] = height;
-    motion[1] = velocity;
-    for (int p = 1; p < t.points; ++p) {
-      motion_at(N, t.shapes + static_cast<long>(p) * N, y, y + N, motion + 2 * p);
-    }
-  }
-  return tail;
-}
-
 void modal_rate(int n, int points, const double* __restrict shapes, const double* __restrict forces,
                 const double* __restrict z, const double* __restrict inverse_mass,
                 const double* __restrict two_zeta_omega, const double* __restrict omega_squared,
@@ -643,10 +516,9 @@ void modal_rate(int n, int points, const double* __restrict shapes, const double
 }  // namespace
 
 const Kernels& kernels() {
-  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,      &lane_solve,       &spike_correct,
-                         &lane_product,      &correct,    &correct_predict,  &mode_shapes,
-                         &modal_motion,      &modal_rate, &rk4_stage_motion, &rk4_rate_stage,
-                         &rk4_rate_update};
+  static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,        &lane_solve,      &spike_correct,
+                         &lane_product,      &correct,      &correct_predict, &mode_shapes,
+                         &rk4_update,        &modal_motion, &modal_rate,      &rk4_stage_motion};
   return k;
 }
 

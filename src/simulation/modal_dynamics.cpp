@@ -117,22 +117,19 @@ ModalDynamics make_modal_dynamics(const ModalLine& line,
 
 ModalScratch ModalDynamics::make_scratch(int num_points) const {
   ModalScratch s;
-  for (ModalPoints* at : {&s.at_step, &s.at_mid}) {
-    at->sines = Eigen::VectorXd::Zero((sine_terms + 3) / 4 * 4);
-    at->load = Eigen::MatrixXd::Zero(num_modes, num_points);
-    at->located_at =
-        Eigen::VectorXd::Constant(num_points, std::numeric_limits<double>::quiet_NaN());
-  }
+  s.sines = Eigen::VectorXd::Zero((sine_terms + 3) / 4 * 4);
+  s.load = Eigen::MatrixXd::Zero(num_modes, num_points);
+  s.located_at = Eigen::VectorXd::Constant(num_points, std::numeric_limits<double>::quiet_NaN());
   s.motion = Eigen::VectorXd::Zero(2 * num_points);
   s.snapshot_work = Eigen::VectorXd::Zero(sine_terms);
   return s;
 }
 
-void ModalDynamics::locate(double x, int point, ModalPoints& at) const {
-  double& located = at.located_at(point);
+void ModalDynamics::locate(double x, int point, ModalScratch& s) const {
+  double& located = s.located_at(point);
   if (x == located) return;
   located = x;
-  double* load = at.load.col(point).data();
+  double* load = s.load.col(point).data();
   if (x < 0.0 || x > length) {  // off the modelled line: the pinned ends hold the wire at zero
     for (int i = 0; i < num_modes; ++i) load[i] = 0.0;
     return;
@@ -140,64 +137,31 @@ void ModalDynamics::locate(double x, int point, ModalPoints& at) const {
   // Mode shapes at the contact point: phi_i(x) = sum_m B_im sin(m pi x / L) (B.5).
   const double theta = std::numbers::pi * x / length;
   simd::simd_kernels().mode_shapes(num_modes, sine_terms, contact_coefficients.data(),
-                                   std::sin(theta), std::cos(theta), at.sines.data(), load);
+                                   std::sin(theta), std::cos(theta), s.sines.data(), load);
 }
 
-void ModalDynamics::contact_motion(const Eigen::VectorXd& y, int point, const ModalPoints& at,
+void ModalDynamics::contact_motion(const Eigen::VectorXd& y, int point, const ModalScratch& s,
                                    double& height, double& velocity) const {
   double motion[2];
-  simd::simd_kernels().modal_motion(num_modes, at.load.col(point).data(), y.data(),
+  simd::simd_kernels().modal_motion(num_modes, s.load.col(point).data(), y.data(),
                                     y.data() + num_modes, motion);
   height = motion[0];
   velocity = motion[1];
 }
 
 void ModalDynamics::stage(const Eigen::VectorXd& y, double c, const Eigen::VectorXd& k,
-                          Eigen::VectorXd& stage, const ModalPoints& at,
-                          Eigen::VectorXd& motion) const {
+                          Eigen::VectorXd& stage, ModalScratch& s) const {
   simd::simd_kernels().rk4_stage_motion(static_cast<int>(y.size()), y.data(), c, k.data(),
-                                        stage.data(), num_modes, static_cast<int>(at.load.cols()),
-                                        at.load.data(), motion.data());
+                                        stage.data(), num_modes, static_cast<int>(s.load.cols()),
+                                        s.load.data(), s.motion.data());
 }
 
-namespace {
-simd::ModalRateTerms rate_terms(const ModalDynamics& d, const ModalPoints& at) {
-  simd::ModalRateTerms t;
-  t.modes = d.num_modes;
-  t.points = static_cast<int>(at.load.cols());
-  t.shapes = at.load.data();
-  t.inverse_mass = d.inverse_modal_mass.data();
-  t.two_zeta_omega = d.two_zeta_omega.data();
-  t.omega_squared = d.omega_squared.data();
-  return t;
-}
-}  // namespace
-
-void ModalDynamics::rate(const Eigen::VectorXd& y, const ModalPoints& at,
+void ModalDynamics::rate(const Eigen::VectorXd& y, const ModalScratch& s,
                          const Eigen::VectorXd& forces, Eigen::VectorXd& dy) const {
   // M_i z'' + 2 zeta_i omega_i M_i z' + omega_i^2 M_i z = Q_i, Q_i = sum_c F_c phi_i(x_c)  (A.8, B.6)
-  simd::simd_kernels().modal_rate(num_modes, static_cast<int>(at.load.cols()), at.load.data(),
+  simd::simd_kernels().modal_rate(num_modes, static_cast<int>(s.load.cols()), s.load.data(),
                                   forces.data(), y.data(), inverse_modal_mass.data(),
                                   two_zeta_omega.data(), omega_squared.data(), dy.data());
-}
-
-void ModalDynamics::rate_stage(const Eigen::VectorXd& x, const ModalPoints& at,
-                               const Eigen::VectorXd& forces, Eigen::VectorXd& k,
-                               const Eigen::VectorXd& y, double c, Eigen::VectorXd& next,
-                               const ModalPoints& next_at, Eigen::VectorXd& motion) const {
-  simd::simd_kernels().rk4_rate_stage(rate_terms(*this, at), forces.data(), x.data(),
-                                      static_cast<int>(y.size()), k.data(), y.data(), c,
-                                      next.data(), next_at.load.data(), motion.data());
-}
-
-bool ModalDynamics::rate_update(const Eigen::VectorXd& x, const ModalPoints& at,
-                                const Eigen::VectorXd& forces, const Eigen::VectorXd& k1,
-                                const Eigen::VectorXd& k2, const Eigen::VectorXd& k3,
-                                Eigen::VectorXd& k4, double w, Eigen::VectorXd& y,
-                                Eigen::VectorXd& motion) const {
-  return simd::simd_kernels().rk4_rate_update(
-             rate_terms(*this, at), forces.data(), x.data(), static_cast<int>(y.size()), k1.data(),
-             k2.data(), k3.data(), k4.data(), w, y.data(), motion.data()) == 0.0;
 }
 
 void ModalDynamics::wire_shape(const Eigen::VectorXd& y, int wire, ModalScratch& s,

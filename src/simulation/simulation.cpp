@@ -309,13 +309,11 @@ double point_position(const RunModel& m, double leading, int c) {
   return leading - m.contacts.offset[static_cast<size_t>(c)];
 }
 
-/// The wire's motion at every contact point, the contact forces (into d.contact_force) and the
-/// pantographs' rates (into the tail of dy) for the run state y at t (thesis B.5 with the
-/// contact law). `moved`: the wire's motion at the points for y is in ls.motion already
-/// (ModalDynamics::stage and the fused passes); else the points are located at t in
-/// ls.at_step and the motion made there.
-void contact_rates(const RunModel& m, const ModalDynamics& line, ModalScratch& ls, RunData& d,
-                   double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy, bool moved) {
+/// f(t, y) into dy: the wire's motion at every contact point, the contact forces, the
+/// pantographs' and the wire's rates (thesis A.8 with B.5/B.6 forcing). `moved`: the points
+/// are located at t and the wire's motion there for y is in ls.motion (ModalDynamics::stage).
+void evaluate(const RunModel& m, const ModalDynamics& line, ModalScratch& ls, RunData& d, double t,
+              const Eigen::VectorXd& y, Eigen::VectorXd& dy, bool moved = false) {
   const double leading = m.schedule.leading_position(t);
   const ContactLayout& cl = m.contacts;
   for (size_t p = 0; p < m.pantographs.size(); ++p) {
@@ -329,8 +327,8 @@ void contact_rates(const RunModel& m, const ModalDynamics& line, ModalScratch& l
         height = ls.motion(2 * c);
         velocity = ls.motion(2 * c + 1);
       } else {
-        line.locate(x, c, ls.at_step);
-        line.contact_motion(y, c, ls.at_step, height, velocity);
+        line.locate(x, c, ls);
+        line.contact_motion(y, c, ls, height, velocity);
       }
       const double surface =
           m.surface_offsets
@@ -344,23 +342,14 @@ void contact_rates(const RunModel& m, const ModalDynamics& line, ModalScratch& l
     panto.derivative(state, strip_forces(m, d.contact_force.data(), p, d.scratch.strip_forces),
                      d.inputs[p], pantograph_state(m, dy, p));
   }
+  line.rate(y, ls, d.contact_force, dy);
 }
 
-/// f(t, y) into dy at a step's time t (thesis A.8 with B.5/B.6 forcing): contact_rates(), then
-/// the wire's rates.
-void evaluate(const RunModel& m, const ModalDynamics& line, ModalScratch& ls, RunData& d, double t,
-              const Eigen::VectorXd& y, Eigen::VectorXd& dy, bool moved = false) {
-  contact_rates(m, line, ls, d, t, y, dy, moved);
-  line.rate(y, ls.at_step, d.contact_force, dy);
-}
-
-/// k1 = f(t, state) (reused by the next step), then record. `moved`: the wire's motion at the
-/// contact points for the state is in the scratch (the step's last pass made it).
-void observe_explicit(const RunModel& m, const ModalDynamics& line, RunData& d,
-                      bool moved = false) {
+/// k1 = f(t, state) (reused by the next step), then record.
+void observe_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) {
   ModalScratch& ls = std::get<ModalScratch>(d.line);
   const double t = run_time(m, d);
-  evaluate(m, line, ls, d, t, d.state, d.scratch.k1, moved);
+  evaluate(m, line, ls, d, t, d.state, d.scratch.k1);
   if (m.stagger) {
     const double leading = m.schedule.leading_position(t);
     for (int c = 0; c < m.contacts.num_points(); ++c) {
@@ -382,38 +371,32 @@ void step_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) {
   const double t = run_time(m, d);
   const double h = m.schedule.time_step;
   if (drive_actuators(m, d)) evaluate(m, line, ls, d, t, d.state, s.k1);
-  // The stages in passes that each end one stage's rates and begin the next (its entries and
-  // the wire's motion at the contact points, located first); the last ends with the update and
-  // the motion for the new state, which the next k1 uses. The points at the midpoint in
-  // ls.at_mid, at the step's times in ls.at_step (the last stage at the next step's time as
-  // run_time() gives it, not t + h, which may differ in the last bit: they serve the next step's
-  // first stage too).
+  // Each stage is formed with the wire's motion at the contact points (located first), in one
+  // pass. The last stage at the next step's time as run_time() gives it (not t + h, which may
+  // differ in the last bit): the points located there serve the next step's first stage too.
   const double t_mid = t + 0.5 * h;
   const double t_next = m.schedule.time(d.step_index + 1);
-  const auto locate_at = [&](double time, ModalPoints& at) {
+  const auto locate_at = [&](double time) {
     const double leading = m.schedule.leading_position(time);
     for (int c = 0; c < m.contacts.num_points(); ++c) {
-      line.locate(point_position(m, leading, c), c, at);
+      line.locate(point_position(m, leading, c), c, ls);
     }
   };
-  locate_at(t_mid, ls.at_mid);
-  line.stage(d.state, 0.5 * h, s.k1, s.stage, ls.at_mid, ls.motion);
-  contact_rates(m, line, ls, d, t_mid, s.stage, s.k2, true);
-  line.rate_stage(s.stage, ls.at_mid, d.contact_force, s.k2, d.state, 0.5 * h, s.next_stage,
-                  ls.at_mid, ls.motion);
-  s.stage.swap(s.next_stage);
-  contact_rates(m, line, ls, d, t_mid, s.stage, s.k3, true);
-  locate_at(t_next, ls.at_step);  // k1, made at t from ls.at_step, is done with them
-  line.rate_stage(s.stage, ls.at_mid, d.contact_force, s.k3, d.state, h, s.next_stage, ls.at_step,
-                  ls.motion);
-  s.stage.swap(s.next_stage);
-  contact_rates(m, line, ls, d, t_next, s.stage, s.k4, true);
-  const bool finite = line.rate_update(s.stage, ls.at_step, d.contact_force, s.k1, s.k2, s.k3, s.k4,
-                                       h / 6.0, d.state, ls.motion);
+  locate_at(t_mid);
+  line.stage(d.state, 0.5 * h, s.k1, s.stage, ls);
+  evaluate(m, line, ls, d, t_mid, s.stage, s.k2, true);
+  line.stage(d.state, 0.5 * h, s.k2, s.stage, ls);
+  evaluate(m, line, ls, d, t_mid, s.stage, s.k3, true);
+  locate_at(t_next);
+  line.stage(d.state, h, s.k3, s.stage, ls);
+  evaluate(m, line, ls, d, t_next, s.stage, s.k4, true);
+  const int n = static_cast<int>(d.state.size());
+  const double finite = simd::simd_kernels().rk4_update(n, h / 6.0, s.k1.data(), s.k2.data(),
+                                                        s.k3.data(), s.k4.data(), d.state.data());
   ++d.step_index;
   ++d.statistics.steps;
-  if (!finite) non_finite(run_time(m, d), d.step_index);
-  observe_explicit(m, line, d, true);
+  if (finite != 0.0) non_finite(run_time(m, d), d.step_index);
+  observe_explicit(m, line, d);
 }
 
 // ---- implicit scheme (FE: the wire's implicit step, pantographs by the trapezoidal rule) ----
@@ -971,7 +954,7 @@ RunData make_run_data(const RunModel& m) {
       for (int c = m.contacts.first_point[p]; c < m.contacts.first_point[p + 1]; ++c)
         s.surface_reference(c) = surface_ref;
     }
-    s.k1 = s.k2 = s.k3 = s.k4 = s.stage = s.next_stage = Eigen::VectorXd::Zero(m.state_size);
+    s.k1 = s.k2 = s.k3 = s.k4 = s.stage = Eigen::VectorXd::Zero(m.state_size);
     observe_explicit(m, *modal, d);  // the state at t = 0
   } else {
     const FeDynamics& fe = std::get<FeDynamics>(m.dynamics);

@@ -34,18 +34,12 @@ inline constexpr double kRk4StabilityLimit = 2.5;
 /// Largest rates of the coupled system and the step limit they give.
 StepCheck check_step(const ModalBasis& modes, const std::vector<MovingPantograph>& pantographs);
 
-/// The contact wire's mode shapes at every contact point, for one set of the points' positions.
-struct ModalPoints {
-  Eigen::VectorXd sines;       ///< M rounded up to 4: sine terms at one position
-  Eigen::MatrixXd load;        ///< N x points, mode shapes at each contact point
-  Eigen::VectorXd located_at;  ///< m per point: where its column of `load` was made (NaN: none)
-};
-
-/// Work space of the modal side of a run; nothing in it is resized while stepping.
+/// Work space of one modal evaluation; nothing in it is resized while stepping.
 struct ModalScratch {
-  ModalPoints at_step;            ///< the points at a step's time (RK4's first and last stages)
-  ModalPoints at_mid;             ///< the points at a step's midpoint (its second and third)
-  Eigen::VectorXd motion;         ///< 2 per point: wire height (m) and velocity (m/s) of a stage
+  Eigen::VectorXd sines;          ///< M rounded up to 4: sine terms at one position
+  Eigen::MatrixXd load;           ///< N x points, mode shapes at each contact point
+  Eigen::VectorXd located_at;     ///< m per point: where its column of `load` was made (NaN: none)
+  Eigen::VectorXd motion;         ///< 2 per point: wire height (m) and velocity (m/s) by stage()
   Eigen::VectorXd snapshot_work;  ///< M, modal sum per wire for a snapshot
 };
 
@@ -67,38 +61,24 @@ struct ModalDynamics {
   int state_size() const { return 2 * num_modes; }
   /// A work space for `num_points` contact points.
   ModalScratch make_scratch(int num_points) const;
-  /// Mode shapes of the contact wire at x into column `point` of at.load (zero off the line:
+  /// Mode shapes of the contact wire at x into column `point` of the load (zero off the line:
   /// the pinned ends hold the wire at zero there). Nothing to do when the point was last located
-  /// there at the same x: the shapes depend on x alone, and RK4 asks for each x twice (its two
+  /// at the same x: the shapes depend on x alone, and RK4 asks for each x twice (its two
   /// midpoint stages; its last stage and the next step's first).
-  void locate(double x, int point, ModalPoints& at) const;
+  void locate(double x, int point, ModalScratch& scratch) const;
   /// Displacement (m) and velocity (m/s) of the contact wire at contact point `point` (located
-  /// in `at`) for the modal state `y`.
-  void contact_motion(const Eigen::VectorXd& y, int point, const ModalPoints& at, double& height,
-                      double& velocity) const;
+  /// by locate()) for the modal state `y`.
+  void contact_motion(const Eigen::VectorXd& y, int point, const ModalScratch& scratch,
+                      double& height, double& velocity) const;
   /// stage = y + c k for a run state `y` whose head is the modal state (RK4's stage), and at
-  /// once the contact wire's motion at every point located in `at` for it into `motion` (as
+  /// once the contact wire's motion at every located point for it into scratch.motion (as
   /// contact_motion() on the stage gives: the same sums in the same order).
   void stage(const Eigen::VectorXd& y, double c, const Eigen::VectorXd& k, Eigen::VectorXd& stage,
-             const ModalPoints& at, Eigen::VectorXd& motion) const;
-  /// d[z, dz/dt]/dt into the head of `dy` under `forces` (N, one per contact point, located in
-  /// `at`): M_i z_i'' + 2 zeta_i omega_i M_i z_i' + omega_i^2 M_i z_i = sum_c F_c phi_i(x_c)
-  /// (A.8, B.6).
-  void rate(const Eigen::VectorXd& y, const ModalPoints& at, const Eigen::VectorXd& forces,
+             ModalScratch& scratch) const;
+  /// d[z, dz/dt]/dt into the head of `dy` under `forces` (N, one per located contact point):
+  /// M_i z_i'' + 2 zeta_i omega_i M_i z_i' + omega_i^2 M_i z_i = sum_c F_c phi_i(x_c) (A.8, B.6).
+  void rate(const Eigen::VectorXd& y, const ModalScratch& scratch, const Eigen::VectorXd& forces,
             Eigen::VectorXd& dy) const;
-  /// RK4 from one stage to the next in one pass: rate() for the stage x into the head of k (its
-  /// tail, the pantographs' rates, given), then stage() with it: next = y + c k and the motion
-  /// at the points located in `next_at`.
-  void rate_stage(const Eigen::VectorXd& x, const ModalPoints& at, const Eigen::VectorXd& forces,
-                  Eigen::VectorXd& k, const Eigen::VectorXd& y, double c, Eigen::VectorXd& next,
-                  const ModalPoints& next_at, Eigen::VectorXd& motion) const;
-  /// RK4's last stage and its update in one pass: rate() for the stage x into the head of k4,
-  /// then y += w (k1 + 2 k2 + 2 k3 + k4) and the motion for the new y at the points located
-  /// in `at` (the last stage's). Returns false if a new entry of y is not finite.
-  bool rate_update(const Eigen::VectorXd& x, const ModalPoints& at, const Eigen::VectorXd& forces,
-                   const Eigen::VectorXd& k1, const Eigen::VectorXd& k2, const Eigen::VectorXd& k3,
-                   Eigen::VectorXd& k4, double w, Eigen::VectorXd& y,
-                   Eigen::VectorXd& motion) const;
   /// m, contact-wire displacement at support j.
   double support_uplift(const Eigen::VectorXd& y, int support) const;
   /// m, displacement of wire w at every snapshot point into `out`.

@@ -157,8 +157,7 @@ struct RunModel {
 /// Work space of the loop's schemes; sized by make_run_data(), never resized while stepping.
 struct RunScratch {
   // Explicit scheme (RK4 on RunData::state).
-  Eigen::VectorXd k1, k2, k3, k4;     ///< stage rates; k1 = f(t, state) between steps
-  Eigen::VectorXd stage, next_stage;  ///< a stage's state, and the next one being formed
+  Eigen::VectorXd k1, k2, k3, k4, stage;  ///< stage buffers; k1 = f(t, state) between steps
   // Implicit scheme: the contact solve on z = [pantograph states, contact forces].
   Eigen::VectorXd rate;        ///< pantograph state derivatives at the current time
   Eigen::VectorXd rate_trial;  ///< the same, scratch of the residual
