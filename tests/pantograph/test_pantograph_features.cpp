@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "pantosim/error.hpp"
@@ -137,6 +138,48 @@ TEST(Strips, APitchingHeadHasTheAnalyticNaturalFrequencies) {
             [&](const std::vector<double>& y) { pitch2.push_back(y[2]); });
   EXPECT_NEAR(frequency(pitch2, dt), std::sqrt((kt + 2 * ks * a * a) / (m * a * a)),
               1e-3 * std::sqrt((kt + 2 * ks * a * a) / (m * a * a)));
+}
+
+// A chain of springs and dampers alone takes a shorter path through the derivative (no tests
+// for stops, friction or tables). A stop 1 km away, never reached, sends the same pantograph
+// through the general path: the rates must be the same to the bit, in and out of contact, for
+// either sign of each travel rate (the one-way dampers).
+TEST(Links, TheSpringDamperChainPathGivesTheGeneralPathsRates) {
+  PantographSpec chain;
+  chain.name = "three stages";
+  chain.static_uplift = 120.0;
+  chain.contact_stiffness = 5.0e4;
+  const double masses[] = {12.0, 8.0, 6.5};
+  for (int i = 0; i < 3; ++i) {
+    PantographStageSpec s;
+    s.name = "stage " + std::to_string(i);
+    s.mass = masses[i];
+    s.stiffness = 100.0 + 4000.0 * i;
+    s.damping = 10.0 + 40.0 * i;
+    s.one_way_damping = 30.0 + 5.0 * i;
+    chain.stages.push_back(s);
+  }
+  PantographSpec stopped = chain;
+  stopped.stages[1].stop_max = 1000.0;
+  const auto fast = make_pantograph(chain, "p");
+  const auto general = make_pantograph(stopped, "p");
+  ASSERT_NE(fast->max_rate(), general->max_rate()) << "the stop must make it another pantograph";
+  const int n = fast->num_states();
+  std::vector<double> state(static_cast<size_t>(n));
+  std::vector<double> a(static_cast<size_t>(n)), b(static_cast<size_t>(n));
+  for (int trial = 0; trial < 64; ++trial) {
+    for (int k = 0; k < n; ++k)  // displacements of a centimetre, velocities of 0.1 m/s
+      state[static_cast<size_t>(k)] =
+          std::sin(1.7 * trial + 2.3 * k + 0.4) * (k < n / 2 ? 1e-2 : 1e-1);
+    const std::vector<double> forces = {trial % 4 == 0 ? 0.0 : 120.0 + 50.0 * std::cos(trial)};
+    PantographInput input;
+    if (trial % 3 == 0) input.head_force = 15.0;
+    fast->derivative(state, forces, input, a);
+    general->derivative(state, forces, input, b);
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(a[static_cast<size_t>(k)], b[static_cast<size_t>(k)])
+          << "trial " << trial << ", rate " << k;
+  }
 }
 
 TEST(Friction, TheHysteresisLoopUnderHarmonicTravelHasArea4FcA) {
