@@ -22,22 +22,30 @@ namespace {
 // diag(1 / M_i), s_m = sin(m t); and sin(m t) sin(n t) = (cos((m - n) t) - cos((m + n) t)) / 2
 // makes F a cosine polynomial of degree 2 M: F(t) = sum_q c_q cos(q t), c_q the sums of G
 // along its diagonals |m - n| = q (plus) and anti-diagonals m + n = q (minus), halved. Forming
-// G costs M^2 N and each point 2 M, instead of M N per point by the modes directly: at the
-// default discretisation (M = 1024, N = 150) milliseconds instead of a third of a second.
+// G costs M^2 N (its lower triangle, by blocks of rows) and each point 2 M, instead of M N per
+// point by the modes directly: at the default discretisation (M = 1024, N = 150) milliseconds
+// instead of a third of a second.
 double max_point_flexibility(const ModalBasis& modes) {
   const int M = modes.sine_terms;
   if (M <= 0 || modes.num_modes() == 0) return 0.0;
   const Eigen::MatrixXd scaled = modes.wire_coefficients(modes.contact_wire) *
                                  modes.modal_mass.cwiseSqrt().cwiseInverse().asDiagonal();
-  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(M, M);
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(scaled);  // lower triangle of B D B^T
+  // G's lower triangle by blocks of rows (M x 64 at a time, not M x M: 134 MB at M = 4096),
+  // each pair m >= n once (0-based; terms m + 1 and n + 1).
   std::vector<double> c(static_cast<size_t>(2 * M + 1), 0.0);
-  for (int n = 0; n < M; ++n) {  // terms m + 1 >= n + 1 (0-based m >= n), each pair once
-    c[0] += 0.5 * gram(n, n);
-    c[static_cast<size_t>(2 * n + 2)] -= 0.5 * gram(n, n);
-    for (int m = n + 1; m < M; ++m) {  // G symmetric: (m, n) and (n, m) together
-      c[static_cast<size_t>(m - n)] += gram(m, n);
-      c[static_cast<size_t>(m + n + 2)] -= gram(m, n);
+  constexpr int kRows = 64;
+  Eigen::MatrixXd rows;
+  for (int m0 = 0; m0 < M; m0 += kRows) {
+    const int count = std::min(kRows, M - m0);
+    rows.noalias() = scaled.middleRows(m0, count) * scaled.topRows(m0 + count).transpose();
+    for (int r = 0; r < count; ++r) {
+      const int m = m0 + r;
+      c[0] += 0.5 * rows(r, m);
+      c[static_cast<size_t>(2 * m + 2)] -= 0.5 * rows(r, m);
+      for (int n = 0; n < m; ++n) {  // G symmetric: (m, n) and (n, m) together
+        c[static_cast<size_t>(m - n)] += rows(r, n);
+        c[static_cast<size_t>(m + n + 2)] -= rows(r, n);
+      }
     }
   }
   // F at a block of points at a time by Clenshaw's recurrence, b_q = c_q + 2 cos(t) b_{q+1} -
