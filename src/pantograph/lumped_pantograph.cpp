@@ -180,6 +180,7 @@ class LumpedPantograph final : public Pantograph {
     return state[static_cast<size_t>(n_ + i)];
   }
 
+ private:
   // The spring, damper and one-way damper of a link. min(rate, 0) rather than a branch on the
   // rate's sign: it changes sign at every swing.
   static double spring_damper_force(const Link& link, double travel, double travel_rate) {
@@ -234,7 +235,6 @@ class LumpedPantograph final : public Pantograph {
     dv[n_ - 1] = pending;
   }
 
- private:
   // Largest |eigenvalue| of the linear system with every element engaged (stops, one-way
   // dampers, the friction's regularisation as a damper F_c / v_eps, the steepest segment of a
   // force-travel spring) and the wire held at every strip.
