@@ -146,6 +146,11 @@ double mean_wire_height(const RunModel& m, const RunData& d, size_t p) {
   return sum / strips;
 }
 
+/// m, where contact point c is when the leading pantograph is at `leading`.
+double point_position(const RunModel& m, double leading, int c) {
+  return leading - m.contacts.offset[static_cast<size_t>(c)];
+}
+
 /// m, the surface offset of `wire` at x (irregularity), 0 off the wires.
 double surface_at(const RunModel& m, int wire, double x) {
   if (!m.surface_offsets || wire < 0) return 0.0;
@@ -233,7 +238,7 @@ void record(const RunModel& m, RunData& d, const SupportUplift& support_uplift,
       for (size_t k = 0; k < h.lateral_position.size(); ++k) {
         const int c = leading_point(m, d, p, static_cast<int>(k));
         const int wire = d.point_wire[static_cast<size_t>(c)];
-        const double x = leading - m.contacts.offset[static_cast<size_t>(c)];
+        const double x = point_position(m, leading, c);
         h.lateral_position[k].push_back(
             wire < 0 ? 0.0
                      : m.line->catenary().geometry[static_cast<size_t>(wire)].lateral_position(x));
@@ -304,11 +309,6 @@ bool drive_actuators(const RunModel& m, RunData& d) {
 
 // ---- explicit scheme (modal: RK4 on [modal state, pantograph states]) ---------------------
 
-/// m, where contact point c is when the leading pantograph is at `leading`.
-double point_position(const RunModel& m, double leading, int c) {
-  return leading - m.contacts.offset[static_cast<size_t>(c)];
-}
-
 /// f(t, y) into dy: the wire's motion at every contact point, the contact forces, the
 /// pantographs' and the wire's rates (thesis A.8 with B.5/B.6 forcing). `moved`: the points
 /// are located at t and the wire's motion there for y is in ls.motion (ModalDynamics::stage).
@@ -353,7 +353,7 @@ void observe_explicit(const RunModel& m, const ModalDynamics& line, RunData& d) 
   if (m.stagger) {
     const double leading = m.schedule.leading_position(t);
     for (int c = 0; c < m.contacts.num_points(); ++c) {
-      const double x = leading - m.contacts.offset[static_cast<size_t>(c)];
+      const double x = point_position(m, leading, c);
       d.point_wire[static_cast<size_t>(c)] =
           x >= 0.0 && x <= line.length ? m.contact_wires.front() : -1;
     }
@@ -627,7 +627,7 @@ void step_implicit(const RunModel& m, const FeDynamics& line, RunData& d) {
   // Contact points at the end of the step.
   const double leading = m.schedule.leading_position(m.schedule.time(d.step_index + 1));
   for (int c = 0; c < C; ++c) {
-    const double x = leading - cl.offset[static_cast<size_t>(c)];
+    const double x = point_position(m, leading, c);
     s.static_offset(c) = line.locate(ld, c, x, s.reference_height(c));
     if (m.surface_offsets) {
       s.static_offset(c) +=
@@ -686,7 +686,7 @@ void start_implicit(const RunModel& m, const FeDynamics& line, RunData& d) {
     const double reference = line.reference_height(x_ref);
     const double surface_ref = surface_at(m, line.reference_wire(x_ref), x_ref);
     for (int c = cl.first_point[p]; c < cl.first_point[p + 1]; ++c) {
-      const double x0 = start - cl.offset[static_cast<size_t>(c)];
+      const double x0 = point_position(m, start, c);
       s.reference_height(c) = reference;
       s.surface_reference(c) = surface_ref;
       double offset = line.locate_now(ld, c, x0, s.reference_height(c));
@@ -758,8 +758,7 @@ void move_window(const RunModel& m, RunData& d) {
   const double leading = m.schedule.leading_position(run_time(m, d));
   const ContactLayout& cl = m.contacts;
   for (int c = 0; c < cl.num_points(); ++c) {
-    dynamics->locate_now(data, c, leading - cl.offset[static_cast<size_t>(c)],
-                         d.scratch.reference_height(c));
+    dynamics->locate_now(data, c, point_position(m, leading, c), d.scratch.reference_height(c));
   }
   d.line = std::move(data);
   d.fe_window_line = std::move(line);
