@@ -146,9 +146,9 @@ class LumpedPantograph final : public Pantograph {
     double* dy = rate.data();
     double* dv = rate.data() + n_;
     if (chain_only_) {
-      spring_damper_chain(y, v, dy, dv);
+      link_forces<true>(y, v, dy, dv);
     } else {
-      general_links(y, v, dy, dv);
+      link_forces<false>(y, v, dy, dv);
     }
     // The strips: their forces less their static shares drive the head (and its pitch).
     double total = strip_forces[0];
@@ -181,58 +181,34 @@ class LumpedPantograph final : public Pantograph {
   }
 
  private:
-  // The spring, damper and one-way damper of a link. min(rate, 0) rather than a branch on the
-  // rate's sign: it changes sign at every swing.
-  static double spring_damper_force(const Link& link, double travel, double travel_rate) {
-    double force = link.stiffness * travel + link.damping * travel_rate;
-    force += link.one_way_damping * std::min(travel_rate, 0.0);
-    return force;
-  }
-
-  // Every link's force (upward positive on stage i, the opposite on the stage below), for
-  // links with stops, friction or a force-travel table.
-  void general_links(const double* y, const double* v, double* dy, double* dv) const {
+  // Every link's force (upward positive on stage i, the opposite on the stage below) into dv,
+  // dy = v. kChain: the links are springs and dampers alone (chain_only_), and the tests for
+  // stops, friction and force-travel tables are left out; the rest is the same operations.
+  template <bool kChain>
+  void link_forces(const double* y, const double* v, double* dy, double* dv) const {
     for (int i = 0; i < n_; ++i) {
       dy[i] = v[i];
       dv[i] = 0.0;
     }
     for (int i = 0; i < n_; ++i) {
-      // Force of link i on stage i (upward positive); the stage below gets the opposite.
       const Link& link = links_[static_cast<size_t>(i)];
       const double travel = y[i] - (i > 0 ? y[i - 1] : 0.0);
       const double travel_rate = v[i] - (i > 0 ? v[i - 1] : 0.0);
-      double force = spring_damper_force(link, travel, travel_rate);
-      if (travel > link.stop_max) force += stop_stiffness_ * (travel - link.stop_max);
-      if (travel < link.stop_min) force += stop_stiffness_ * (travel - link.stop_min);
-      // Friction and force-travel springs only where given, so that a link without them
-      // computes exactly what it always did.
-      if (link.friction != 0.0)
-        force += link.friction * std::tanh(travel_rate / link.friction_velocity);
-      if (link.has_table) force += link.table.change(travel);
+      double force = link.stiffness * travel + link.damping * travel_rate;
+      // min(rate, 0) rather than a branch on the rate's sign: it changes sign at every swing.
+      force += link.one_way_damping * std::min(travel_rate, 0.0);
+      if constexpr (!kChain) {
+        if (travel > link.stop_max) force += stop_stiffness_ * (travel - link.stop_max);
+        if (travel < link.stop_min) force += stop_stiffness_ * (travel - link.stop_min);
+        // Friction and force-travel springs only where given, so that a link without them
+        // computes exactly what it always did.
+        if (link.friction != 0.0)
+          force += link.friction * std::tanh(travel_rate / link.friction_velocity);
+        if (link.has_table) force += link.table.change(travel);
+      }
       dv[i] -= force;
       if (i > 0) dv[i - 1] += force;
     }
-  }
-
-  // The same for a chain of springs and dampers alone (no stops, friction or tables): the same
-  // operations in the same order, without the tests; dv[i] = -f_i + f_{i+1} as the general loop
-  // leaves it.
-  void spring_damper_chain(const double* y, const double* v, double* dy, double* dv) const {
-    double below_y = 0.0;
-    double below_v = 0.0;
-    double pending = 0.0;  // dv of the stage below, less the force of the link above it
-    for (int i = 0; i < n_; ++i) {
-      const Link& link = links_[static_cast<size_t>(i)];
-      dy[i] = v[i];
-      const double travel = y[i] - below_y;
-      const double travel_rate = v[i] - below_v;
-      const double force = spring_damper_force(link, travel, travel_rate);
-      if (i > 0) dv[i - 1] = pending + force;
-      pending = 0.0 - force;
-      below_y = y[i];
-      below_v = v[i];
-    }
-    dv[n_ - 1] = pending;
   }
 
   // Largest |eigenvalue| of the linear system with every element engaged (stops, one-way
@@ -301,7 +277,7 @@ class LumpedPantograph final : public Pantograph {
   double pitch_stiffness_;
   double pitch_damping_;
   double max_rate_ = 0.0;
-  bool chain_only_ = false;  ///< links of springs and dampers alone (spring_damper_chain)
+  bool chain_only_ = false;  ///< links of springs and dampers alone (link_forces<true>)
 };
 
 void require(bool ok, const std::string& key, double value, const char* valid) {
