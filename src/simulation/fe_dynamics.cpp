@@ -73,9 +73,15 @@ double dropper_correction(const FeDynamics& m, size_t i, const Eigen::VectorXd& 
 void add_sparse_forces(const FeDynamics& m, FeData& d, const std::vector<unsigned char>& slack) {
   double* base = d.rhs_base.data();
   const double* vp = d.vp.data();
+  // FeDynamics::velocity(), with its test of state_stored out of the loop.
+  const bool stored = d.state_stored;
+  const double* v = d.v.data();
+  const double* a = d.a.data();
+  const double cv = (1.0 - m.gamma) * m.time_step;
   for (size_t k = 0; k < m.damper_stored.size(); ++k) {
     const int i = m.damper_stored[k];
-    base[i] += m.damper_coefficient[k] * (m.alpha * m.velocity(d, i) - (1.0 + m.alpha) * vp[i]);
+    const double vi = stored ? v[i] : vp[i] - cv * a[i];
+    base[i] += m.damper_coefficient[k] * (m.alpha * vi - (1.0 + m.alpha) * vp[i]);
   }
   if (m.alpha == 0.0) return;
   for (size_t k = 0; k < slack.size(); ++k) {
@@ -510,7 +516,11 @@ bool FeDynamics::droppers_changed(FeData& d, std::span<const double> forces, boo
       if (dof < 0) continue;
       const int at_dof = side == 0 ? dropper_upper_stored[k] : dropper_lower_stored[k];
       double acc = a1[at_dof];
-      for (size_t p = 0; p < P; ++p) acc += (1.0 + alpha) * forces[p] * d.response[p](dof);
+      // Each response is zero outside its range (solve_free() clears it there).
+      for (size_t p = 0; p < P; ++p) {
+        if (dof >= d.response_first[p] && dof <= d.response_last[p])
+          acc += (1.0 + alpha) * forces[p] * d.response[p](dof);
+      }
       const double disp = up[at_dof] + beta * dt * dt * acc;
       delta += side == 0 ? disp : -disp;
     }
