@@ -4,6 +4,8 @@
 //   BM_FeStep/<spans>: cost of one step() of the run over a whole passage (dropper state changes and
 //     low-rank solver updates included), with the real-time factor dt / (time per step).
 //   BM_FeBenchmark2015Run: the whole 10-span case, build + statics + run.
+//   BM_FeBandSolveSize/<unknowns>: one partitioned solve on a leading block of the iteration
+//     matrix, for the time per unknown against the size.
 // Reproduce: build/<dir>/bench/pantosim_bench --benchmark_filter=Fe
 
 #include <benchmark/benchmark.h>
@@ -190,6 +192,48 @@ void BM_FeBandSolve(benchmark::State& state) {
   state.counters["bandwidth"] = model.bandwidth;
 }
 BENCHMARK(BM_FeBandSolve)->Arg(-1)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// The same partitioned solve (the default SIMD variant) on the leading block of Arg unknowns of
+// the step's iteration matrix (the 10-span line's, the 40-span one's beyond 8,800 unknowns), so
+// that its data fits L1 (a few hundred unknowns), L2 or neither: the time per unknown against
+// the size shows how much of the solve waits on memory (bench/README.md).
+void BM_FeBandSolveSize(benchmark::State& state) {
+  const int unknowns = static_cast<int>(state.range(0));
+  const Case c = benchmark_case(unknowns <= 8800 ? 10 : 40);
+  const CatenaryLine line = build_line(c.catenary);
+  const RunModel run = prepare_run(line, c.pantographs, c.run);
+  const FeDynamics& data = std::get<FeDynamics>(run.dynamics);
+  if (unknowns > data.iteration_base.size()) {
+    state.SkipWithError("more unknowns than the line has");
+    return;
+  }
+  const BandedMatrix a = data.iteration_base.block(0, unknowns);
+  BandedPartitionedLdlt partitioned;
+  if (!partitioned.factor(a)) {
+    state.SkipWithError("the block is not positive definite");
+    return;
+  }
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(partitioned.storage_size());
+  for (int i = 0; i < unknowns; ++i) x(partitioned.storage_index(i)) = 1.0;
+  const Eigen::VectorXd rhs = x;
+  for (auto _ : state) {
+    partitioned.solve_stored(rhs.data(), x.data());
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["unknowns"] = unknowns;
+  state.counters["rows_per_lane"] = unknowns / partitioned.lanes();
+  // Seconds per unknown (printed with an SI prefix, e.g. 1.5n).
+  state.counters["time_per_unknown"] = benchmark::Counter(
+      unknowns, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(fmt::format("partitioned, {}, {} lanes", simd_variant(), partitioned.lanes()));
+}
+BENCHMARK(BM_FeBandSolveSize)
+    ->Arg(400)
+    ->Arg(1000)
+    ->Arg(3000)
+    ->Arg(8800)
+    ->Arg(35200)
+    ->Unit(benchmark::kMicrosecond);
 
 // One product with the consistent mass matrix of the 10-span 2015 benchmark in the solver's
 // storage order, as each consistent-mass step makes it (StoredBandedProduct), alone with its
