@@ -30,6 +30,12 @@ constexpr long kStiffnessResync = 256;     // steps between exact products (FeDa
 
 double at(const Eigen::VectorXd& x, int dof) { return dof < 0 ? 0.0 : x(dof); }
 
+// The velocity at the start of the step from the next predictor vp and the acceleration a
+// while the state is held as predictors (FeDynamics::velocity(); vp = v + (1 - gamma) dt a).
+inline double velocity_from_predictor(double vp, double a, double gamma, double dt) {
+  return vp - (1.0 - gamma) * dt * a;
+}
+
 // sum_j N_j value(index_j) over the contact point's shape functions, skipping fixed DOFs (-1).
 template <class Value>
 double contact_sum(const FeContactPoint& c, const std::array<int, 4>& index, Value value) {
@@ -73,14 +79,13 @@ double dropper_correction(const FeDynamics& m, size_t i, const Eigen::VectorXd& 
 void add_sparse_forces(const FeDynamics& m, FeData& d, const std::vector<unsigned char>& slack) {
   double* base = d.rhs_base.data();
   const double* vp = d.vp.data();
-  // FeDynamics::velocity(), with its test of state_stored out of the loop.
+  // FeDynamics::velocity() in the loop (no call per damper).
   const bool stored = d.state_stored;
   const double* v = d.v.data();
   const double* a = d.a.data();
-  const double cv = (1.0 - m.gamma) * m.time_step;
   for (size_t k = 0; k < m.damper_stored.size(); ++k) {
     const int i = m.damper_stored[k];
-    const double vi = stored ? v[i] : vp[i] - cv * a[i];
+    const double vi = stored ? v[i] : velocity_from_predictor(vp[i], a[i], m.gamma, m.time_step);
     base[i] += m.damper_coefficient[k] * (m.alpha * vi - (1.0 + m.alpha) * vp[i]);
   }
   if (m.alpha == 0.0) return;
@@ -659,7 +664,7 @@ FeData FeDynamics::carry_over(const FeDynamics& from, FeData& old) const {
 
 double FeDynamics::velocity(const FeData& d, int i) const {
   if (d.state_stored) return d.v(i);
-  return d.vp(i) - (1.0 - gamma) * time_step * d.a(i);
+  return velocity_from_predictor(d.vp(i), d.a(i), gamma, time_step);
 }
 
 double FeDynamics::displacement(const FeData& d, int i) const {
