@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "pantosim/case/case.hpp"
@@ -149,6 +150,20 @@ void BM_FeWindowMove(benchmark::State& state) {
 }
 BENCHMARK(BM_FeWindowMove)->Unit(benchmark::kMillisecond);
 
+// Times solve_stored() of a factorised `partitioned` on a vector of ones in its storage order,
+// as the FE step calls it; labels the benchmark with the variant and the lanes.
+void time_stored_solve(benchmark::State& state, const BandedPartitionedLdlt& partitioned,
+                       int unknowns, const std::string& variant) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(partitioned.storage_size());
+  for (int i = 0; i < unknowns; ++i) x(partitioned.storage_index(i)) = 1.0;
+  const Eigen::VectorXd rhs = x;
+  for (auto _ : state) {
+    partitioned.solve_stored(rhs.data(), x.data());
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.SetLabel(fmt::format("partitioned, {}, {} lanes", variant, partitioned.lanes()));
+}
+
 // One full solve with the step's iteration matrix (10 spans): Arg -1 the one-sided BandedLdlt,
 // Arg k the partitioned BandedPartitionedLdlt with SIMD variant k of available_simd_variants()
 // (0 baseline, 1 avx2, 2 avx512; skipped where the processor lacks it), on a vector in its
@@ -165,38 +180,31 @@ void BM_FeBandSolve(benchmark::State& state) {
     state.SkipWithError("SIMD variant not supported by this processor");
     return;
   }
-  BandedLdlt one_sided;
-  BandedPartitionedLdlt partitioned;
-  if (which < 0) {
-    one_sided.factor(data.iteration_base);
-    state.SetLabel("one-sided");
-  } else {
-    partitioned.factor(data.iteration_base, variants[static_cast<size_t>(which)]);
-    state.SetLabel(fmt::format("partitioned, {}, {} lanes", variants[static_cast<size_t>(which)],
-                               partitioned.lanes()));
-    state.counters["spike_rows"] = static_cast<double>(partitioned.spike_rows());
-  }
-  Eigen::VectorXd x =
-      Eigen::VectorXd::Zero(which < 0 ? model.num_dofs : partitioned.storage_size());
-  for (int i = 0; i < model.num_dofs; ++i) x(which < 0 ? i : partitioned.storage_index(i)) = 1.0;
-  const Eigen::VectorXd rhs = x;
-  for (auto _ : state) {
-    if (which < 0) {
-      one_sided.solve(x.data());
-    } else {
-      partitioned.solve_stored(rhs.data(), x.data());
-    }
-    benchmark::DoNotOptimize(x.data());
-  }
   state.counters["dofs"] = model.num_dofs;
   state.counters["bandwidth"] = model.bandwidth;
+  if (which >= 0) {
+    const std::string& variant = variants[static_cast<size_t>(which)];
+    BandedPartitionedLdlt partitioned;
+    partitioned.factor(data.iteration_base, variant);
+    state.counters["spike_rows"] = static_cast<double>(partitioned.spike_rows());
+    time_stored_solve(state, partitioned, model.num_dofs, variant);
+    return;
+  }
+  BandedLdlt one_sided;
+  one_sided.factor(data.iteration_base);
+  state.SetLabel("one-sided");
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(model.num_dofs);
+  for (auto _ : state) {
+    one_sided.solve(x.data());
+    benchmark::DoNotOptimize(x.data());
+  }
 }
 BENCHMARK(BM_FeBandSolve)->Arg(-1)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // The same partitioned solve (the default SIMD variant) on the leading block of Arg unknowns of
-// the step's iteration matrix (the 10-span line's, the 40-span one's beyond 8,800 unknowns), so
-// that its data fits L1 (a few hundred unknowns), L2 or neither: the time per unknown against
-// the size shows how much of the solve waits on memory (bench/README.md).
+// the step's iteration matrix (the 10-span line's, the 40-span one's beyond 8,800 unknowns),
+// from a few hundred unknowns (its data in L1) to more than L2 holds: the time per unknown
+// against the size (bench/README.md).
 void BM_FeBandSolveSize(benchmark::State& state) {
   const int unknowns = static_cast<int>(state.range(0));
   const Case c = benchmark_case(unknowns <= 8800 ? 10 : 40);
@@ -207,25 +215,17 @@ void BM_FeBandSolveSize(benchmark::State& state) {
     state.SkipWithError("more unknowns than the line has");
     return;
   }
-  const BandedMatrix a = data.iteration_base.block(0, unknowns);
   BandedPartitionedLdlt partitioned;
-  if (!partitioned.factor(a)) {
+  if (!partitioned.factor(data.iteration_base.block(0, unknowns))) {
     state.SkipWithError("the block is not positive definite");
     return;
   }
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(partitioned.storage_size());
-  for (int i = 0; i < unknowns; ++i) x(partitioned.storage_index(i)) = 1.0;
-  const Eigen::VectorXd rhs = x;
-  for (auto _ : state) {
-    partitioned.solve_stored(rhs.data(), x.data());
-    benchmark::DoNotOptimize(x.data());
-  }
+  time_stored_solve(state, partitioned, unknowns, simd_variant());
   state.counters["unknowns"] = unknowns;
   state.counters["rows_per_lane"] = unknowns / partitioned.lanes();
   // Seconds per unknown (printed with an SI prefix, e.g. 1.5n).
   state.counters["time_per_unknown"] = benchmark::Counter(
       unknowns, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.SetLabel(fmt::format("partitioned, {}, {} lanes", simd_variant(), partitioned.lanes()));
 }
 BENCHMARK(BM_FeBandSolveSize)
     ->Arg(400)
