@@ -79,10 +79,13 @@ BENCHMARK(BM_FeStep)
 // targets of bench/README.md: Arg 0 the 10-span 2015 benchmark at 320 km/h (lumped mass),
 // Arg 1 the same with catenary.fe.mass_matrix = "consistent", Arg 2 the 2 km line
 // (cases/examples/long-line-2km.toml: 36 spans, two pantographs 200 m apart, a moving window),
-// Arg 3 the same line integrated whole (no moving window).
+// Arg 3 the same line integrated whole (no moving window). The second argument is run.threads
+// (2: the step's full solve and vector pass shared by two threads; run the benchmark on two
+// cores, `taskset -c 0,1`).
 void BM_FeCaseStep(benchmark::State& state) {
   const std::filesystem::path root(PANTOSIM_SOURCE_DIR);
   const int which = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
   const std::filesystem::path standards = root / "cases/standards/benchmark-2015-320.toml";
   const std::filesystem::path long_line = root / "cases/examples/long-line-2km.toml";
   std::vector<Override> set;
@@ -91,6 +94,7 @@ void BM_FeCaseStep(benchmark::State& state) {
     set.push_back({"catenary.fe.moving_window_ahead_m", "0.0"});
     set.push_back({"catenary.fe.moving_window_behind_m", "0.0"});
   }
+  set.push_back({"run.threads", std::to_string(threads)});
   const Case c = read_case(which < 2 ? standards : long_line, set);
   const CatenaryLine line = build_line(c.catenary);
   const RunModel model = prepare_run(line, c.pantographs, c.run);
@@ -108,18 +112,15 @@ void BM_FeCaseStep(benchmark::State& state) {
   state.counters["dofs"] = line.fe()->model.num_dofs;
   state.counters["real_time_x"] =
       benchmark::Counter(static_cast<double>(steps) * c.run.time_step, benchmark::Counter::kIsRate);
-  state.SetLabel(fmt::format("{}, {}",
+  state.SetLabel(fmt::format("{}, {}, {} thread{}",
                              which == 0   ? "benchmark-2015-320"
                              : which == 1 ? "benchmark-2015-320 consistent"
                              : which == 2 ? "long-line-2km, moving window"
                                           : "long-line-2km, whole line",
-                             simd_variant()));
+                             simd_variant(), threads, threads > 1 ? "s" : ""));
 }
 BENCHMARK(BM_FeCaseStep)
-    ->Arg(0)
-    ->Arg(1)
-    ->Arg(2)
-    ->Arg(3)
+    ->ArgsProduct({{0, 1, 2, 3}, {1, 2}})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(3.0);
 

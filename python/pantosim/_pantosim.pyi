@@ -488,11 +488,13 @@ class RunConfig:
     """snapshot every interval, s (0 = none). Case-file key: snapshot_interval_s."""
     snapshot_points: int
     """samples along the line per snapshot. Case-file key: snapshot_points."""
+    threads: int
+    """threads of one run (the FE step uses up to 2). Case-file key: threads."""
     integrator: IntegratorConfig
     """Case-file table [integrator]."""
     window: StatisticsWindow
     """Case-file table [window]."""
-    def __init__(self, *, speed: float = ..., start_position: float = ..., end_position: float = ..., time_step: float = ..., output_interval: float = ..., snapshot_times: list[float] = ..., snapshot_interval: float = ..., snapshot_points: int = ..., integrator: IntegratorConfig = ..., window: StatisticsWindow = ...) -> None: ...
+    def __init__(self, *, speed: float = ..., start_position: float = ..., end_position: float = ..., time_step: float = ..., output_interval: float = ..., snapshot_times: list[float] = ..., snapshot_interval: float = ..., snapshot_points: int = ..., threads: int = ..., integrator: IntegratorConfig = ..., window: StatisticsWindow = ...) -> None: ...
     @staticmethod
     def from_dict(d: Mapping[str, Any], key: str = "") -> RunConfig: ...
     def to_dict(self) -> dict[str, Any]: ...

@@ -300,7 +300,8 @@ void bind_specs(py::module_& m) {
       PANTOSIM_MEMBER(RunConfig, end_position), PANTOSIM_MEMBER(RunConfig, time_step),
       PANTOSIM_MEMBER(RunConfig, output_interval), PANTOSIM_MEMBER(RunConfig, snapshot_times),
       PANTOSIM_MEMBER(RunConfig, snapshot_interval), PANTOSIM_MEMBER(RunConfig, snapshot_points),
-      PANTOSIM_MEMBER(RunConfig, integrator), PANTOSIM_MEMBER(RunConfig, window));
+      PANTOSIM_MEMBER(RunConfig, threads), PANTOSIM_MEMBER(RunConfig, integrator),
+      PANTOSIM_MEMBER(RunConfig, window));
 
   // Every mismatch between the member lists above and visit_fields() (tests require none).
   py::list drift;

@@ -115,3 +115,22 @@ def test_moving_window_runs_from_python_as_from_the_command_line(cases_dir: Path
     assert whole.run_statistics.factorizations == 1
     for w, s in zip(whole.statistics, windowed.statistics):
         assert abs(s.std_n - w.std_n) <= 0.01 * w.std_n
+
+
+def test_two_threads_give_the_same_run_bit_for_bit(cases_dir: Path) -> None:
+    # RunConfig.threads (case key run.threads) shares the FE step between two threads; the
+    # histories are the same to the last bit.
+    case = pantosim.read_case(cases_dir / "standards" / "benchmark-2015-320.toml",
+                              {"run.end_m": 120.0, "run.window.x_min_m": 20.0,
+                               "run.window.x_max_m": 120.0})
+    assert case.run.threads == 1
+    one = pantosim.run_case(case)
+    case.run.threads = 2
+    two = pantosim.run_case(case)
+    for h1, h2 in zip(one.simulation.pantographs, two.simulation.pantographs):
+        assert np.array_equal(np.asarray(h1.contact_force), np.asarray(h2.contact_force))
+        assert np.array_equal(np.asarray(h1.wire_height), np.asarray(h2.wire_height))
+    case.run.threads = 0
+    with pytest.raises(pantosim.InputError) as e:
+        pantosim.run_case(case)
+    assert e.value.key == "run.threads"

@@ -1,6 +1,7 @@
 #include "pantosim/catenary/fe_banded.hpp"
 
 #include "../simd/kernels.hpp"
+#include "pantosim/task_team.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -113,6 +114,8 @@ StoredBandedProduct::StoredBandedProduct(const BandedMatrix& a, const BandedPart
   }
   rows_ = layout.rows_;
   lanes_ = layout.lanes_;
+  groups_ = layout.groups_;
+  group_kernels_ = layout.group_kernels_;
   const int n = a.size();
   const int b = a.bandwidth();
   // The interior block of natural row i, or -1 in a separator.
@@ -148,14 +151,14 @@ StoredBandedProduct::StoredBandedProduct(const BandedMatrix& a, const BandedPart
       const size_t r =
           bi >= 0 ? static_cast<size_t>(i - layout.start_[static_cast<size_t>(bi)]) : 0;
       if (c == i && bi >= 0) {
-        diag_[r * uP + static_cast<size_t>(bi)] = v;
+        diag_[layout.lane_at(r, bi, static_cast<size_t>(rows_))] = v;
         continue;
       }
       if (inside(i, c) && slot[static_cast<size_t>(std::abs(i - c))] >= 0) {
         // The kernel reads the upper entries from the lower ones.
         if (c < i) {
           const size_t u = static_cast<size_t>(slot[static_cast<size_t>(i - c)]);
-          lower_[(r * nu + u) * uP + static_cast<size_t>(bi)] = v;
+          lower_[layout.lane_at(r * nu + u, bi, static_cast<size_t>(rows_) * nu)] = v;
         }
         continue;
       }
@@ -171,9 +174,15 @@ void StoredBandedProduct::multiply(const double* x, double* y) const {
     whole_.multiply(x, y);
     return;
   }
-  static_cast<const simd::Kernels*>(kernels_)->lane_product(static_cast<int>(distance_.size()),
-                                                            distance_.data(), rows_, lower_.data(),
-                                                            diag_.data(), x, y);
+  // Each group of lanes by the kernels of its width (groups_ = 2: half the lanes each).
+  const auto* kernels = static_cast<const simd::Kernels*>(group_kernels_);
+  const int nu = static_cast<int>(distance_.size());
+  const long width = lanes_ / groups_;
+  for (long g = 0; g < groups_; ++g) {
+    const long rows = static_cast<long>(rows_) * width;
+    kernels->lane_product(nu, distance_.data(), rows_, lower_.data() + g * rows * nu,
+                          diag_.data() + g * rows, x + g * rows, y + g * rows);
+  }
   std::fill(y + static_cast<long>(rows_) * lanes_, y + size_, 0.0);
   for (size_t k = 0; k < rest_value_.size(); ++k) {
     y[rest_row_[k]] += rest_value_[k] * x[rest_column_[k]];
@@ -401,7 +410,7 @@ std::vector<std::string> available_simd_variants() {
   return names;
 }
 
-bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view variant) {
+bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view variant, int groups) {
   const simd::Kernels& k = variant.empty() ? simd::simd_kernels() : kernels_named(variant);
   kernels_ = &k;
   n_ = a.size();
@@ -414,6 +423,8 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
   // Interior blocks of m rows (the last one shorter, padded to m with identity rows).
   const int m = b >= 1 ? (n - (P - 1) * b + P - 1) / P : 0;
   partitioned_ = b >= 1 && P > 1 && m >= 4 * b + P;
+  groups_ = partitioned_ && groups == 2 && k.half != nullptr ? 2 : 1;
+  group_kernels_ = groups_ == 2 ? k.half : &k;
   if (!partitioned_) {
     ok_ = whole_.factor(a);
     return ok_;
@@ -472,13 +483,13 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
       }
     }
     if (!block_factor_.factor(block_matrix_)) return false;
+    const size_t lower_units = static_cast<size_t>(m + b) * ub;
     for (int r = 0; r < m; ++r) {
       for (int t = 0; t < b; ++t) {
-        lane_lower_[(static_cast<size_t>(r) * ub + static_cast<size_t>(t)) * uP +
-                    static_cast<size_t>(j)] =
+        lane_lower_[lane_at(static_cast<size_t>(r) * ub + static_cast<size_t>(t), j, lower_units)] =
             block_factor_.lower_[static_cast<size_t>(r) * ub + static_cast<size_t>(t)];
       }
-      lane_inv_diag_[static_cast<size_t>(r) * uP + static_cast<size_t>(j)] =
+      lane_inv_diag_[lane_at(static_cast<size_t>(r), j, static_cast<size_t>(m))] =
           block_factor_.inv_diag_[static_cast<size_t>(r)];
     }
     // Spikes of the separator unknowns next to this interior: G_s = A_j^{-1} A(I_j, g_s).
@@ -551,12 +562,12 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
     for (size_t i = 0; i < k.values.size(); ++i) {
       const int r = k.first + static_cast<int>(i);
       if (k.top) {
-        top_spikes_[(static_cast<size_t>(r) * ub + static_cast<size_t>(q)) * uP +
-                    static_cast<size_t>(k.lane)] = k.values[i];
+        top_spikes_[lane_at(static_cast<size_t>(r) * ub + static_cast<size_t>(q), k.lane,
+                            static_cast<size_t>(top_rows_) * ub)] = k.values[i];
       } else {
         const int rr = r - (m - bottom_rows_);
-        bottom_spikes_[(static_cast<size_t>(rr) * ub + static_cast<size_t>(q)) * uP +
-                       static_cast<size_t>(k.lane)] = k.values[i];
+        bottom_spikes_[lane_at(static_cast<size_t>(rr) * ub + static_cast<size_t>(q), k.lane,
+                               static_cast<size_t>(bottom_rows_) * ub)] = k.values[i];
       }
     }
   }
@@ -609,7 +620,9 @@ int BandedPartitionedLdlt::storage_index(int i) const {
   if (!partitioned_) return i;
   const int block = i / (rows_ + b_);
   const int r = i % (rows_ + b_);
-  return r < rows_ ? r * lanes_ + block : rows_ * lanes_ + block * b_ + (r - rows_);
+  return r < rows_
+             ? static_cast<int>(lane_at(static_cast<size_t>(r), block, static_cast<size_t>(rows_)))
+             : rows_ * lanes_ + block * b_ + (r - rows_);
 }
 
 void BandedPartitionedLdlt::solve(double* x) const {
@@ -625,10 +638,15 @@ void BandedPartitionedLdlt::solve(double* x) const {
   for (int i = 0; i < n_; ++i) x[i] = y[at[i]];
 }
 
-void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x) const {
+void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x, TaskTeam* team,
+                                         const Alongside* alongside) const {
+  const auto call_alongside = [alongside] {
+    if (alongside != nullptr && alongside->call != nullptr) alongside->call(alongside->context);
+  };
   if (!partitioned_) {
     std::copy(rhs, rhs + n_, x);
     whole_.solve(x);
+    call_alongside();
     return;
   }
   const int P = lanes_;
@@ -639,8 +657,28 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x) const {
   double* xs = x + static_cast<size_t>(m) * P;  // the separators, after the interleaved blocks
   const double* fs = rhs + static_cast<size_t>(m) * P;
   for (int s = 0; s < ns; ++s) sx[s] = fs[s];
-  const auto* kernels = static_cast<const simd::Kernels*>(kernels_);
-  kernels->lane_solve(b, m, lane_lower_.data(), lane_inv_diag_.data(), rhs, x);
+  // The interiors, each group of lanes by the kernels of its width: with two groups and a team,
+  // by two threads at once (no two write the same cache line: a group's rows fill whole lines
+  // when m is even, and otherwise share at most one line at the boundary).
+  const auto* kernels = static_cast<const simd::Kernels*>(group_kernels_);
+  const size_t width = static_cast<size_t>(P / groups_);
+  const auto interiors = [&](int g) {
+    const size_t rows = static_cast<size_t>(m) * width * static_cast<size_t>(g);
+    kernels->lane_solve(b, m,
+                        lane_lower_.data() + rows * static_cast<size_t>(b) +
+                            static_cast<size_t>(g) * static_cast<size_t>(b * b) * width,
+                        lane_inv_diag_.data() + rows, rhs + rows, x + rows);
+  };
+  if (groups_ > 1 && team != nullptr && team->size() >= groups_) {
+    const auto task = [&](int member) {
+      if (member < groups_) interiors(member);
+      if (member == 0) call_alongside();
+    };
+    team->run(task);
+  } else {
+    for (int g = 0; g < groups_; ++g) interiors(g);
+    call_alongside();
+  }
   // Separators: (A_S - E^T G) x_S = f_S - E^T y, then x_I = y - G x_S.
   for (int s = 0; s < ns; ++s) {
     double v = sx[s];
@@ -673,20 +711,26 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x) const {
   // block j - 1) at its top and the one below (block j) at its bottom.
   double* above = side_x_.data();
   double* below = above + static_cast<size_t>(b) * P;
+  const size_t ub = static_cast<size_t>(b);
   for (int q = 0; q < b; ++q) {
     for (int j = 0; j < P; ++j) {
-      above[q * P + j] = j > 0 ? sx[(j - 1) * b + q] : 0.0;
-      below[q * P + j] = j < P - 1 ? sx[j * b + q] : 0.0;
+      above[lane_at(static_cast<size_t>(q), j, ub)] = j > 0 ? sx[(j - 1) * b + q] : 0.0;
+      below[lane_at(static_cast<size_t>(q), j, ub)] = j < P - 1 ? sx[j * b + q] : 0.0;
     }
   }
-  kernels->spike_correct(b, top_rows_, top_spikes_.data(), above, x);
-  kernels->spike_correct(b, bottom_rows_, bottom_spikes_.data(), below,
-                         x + static_cast<size_t>(m - bottom_rows_) * P);
+  for (size_t g = 0; g < static_cast<size_t>(groups_); ++g) {
+    const size_t rows = static_cast<size_t>(m) * width * g;
+    kernels->spike_correct(b, top_rows_, top_spikes_.data() + g * top_rows_ * ub * width,
+                           above + g * ub * width, x + rows);
+    kernels->spike_correct(b, bottom_rows_, bottom_spikes_.data() + g * bottom_rows_ * ub * width,
+                           below + g * ub * width,
+                           x + rows + static_cast<size_t>(m - bottom_rows_) * width);
+  }
 }
 
 // ---- Low-rank updates ------------------------------------------------------------------------
 
-bool BandedUpdatedSolver::factor(const BandedMatrix& a, std::string_view variant) {
+bool BandedUpdatedSolver::factor(const BandedMatrix& a, std::string_view variant, int groups) {
   term_upper_.clear();
   term_lower_.clear();
   term_coefficient_.clear();
@@ -695,7 +739,7 @@ bool BandedUpdatedSolver::factor(const BandedMatrix& a, std::string_view variant
   z_values_.clear();
   column_.assign(static_cast<size_t>(a.size()), 0.0);
   scratch_.assign(static_cast<size_t>(a.size()), 0.0);
-  return full_.factor(a, variant) && local_.factor(a);
+  return full_.factor(a, variant, groups) && local_.factor(a);
 }
 
 void BandedUpdatedSolver::reserve(int terms, long rows) {
@@ -850,8 +894,9 @@ void BandedUpdatedSolver::solve(double* x) const {
   correct(x, false, nullptr, nullptr);
 }
 
-void BandedUpdatedSolver::solve_stored(const double* rhs, double* x) const {
-  full_.solve_stored(rhs, x);
+void BandedUpdatedSolver::solve_stored(const double* rhs, double* x, TaskTeam* team,
+                                       const Alongside* alongside) const {
+  full_.solve_stored(rhs, x, team, alongside);
   correct(x, true, nullptr, nullptr);
 }
 

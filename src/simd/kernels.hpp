@@ -87,6 +87,9 @@ struct Kernels {
   /// stage + modes) (the same sums in the same order).
   void (*rk4_stage_motion)(int n, const double* y, double c, const double* k, double* stage,
                            int modes, int points, const double* shapes, double* motion);
+  /// The same instruction set with half the lanes (nullptr below 4 lanes): a partitioned solve
+  /// split between threads gives each its own group of lanes (BandedPartitionedLdlt).
+  const Kernels* half;
 };
 
 /// The variant for this processor: the widest one it supports, unless the environment
@@ -99,10 +102,19 @@ int available_kernels(const Kernels** out, int capacity);
 namespace baseline {
 const Kernels& kernels();
 }
+namespace baseline_half {
+const Kernels& kernels();
+}
 namespace avx2 {
 const Kernels& kernels();
 }
+namespace avx2_half {
+const Kernels& kernels();
+}
 namespace avx512 {
+const Kernels& kernels();
+}
+namespace avx512_half {
 const Kernels& kernels();
 }
 

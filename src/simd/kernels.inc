@@ -1,5 +1,6 @@
 // Body of the SIMD kernels (see kernels.hpp). Included by kernels_<isa>.cpp with
-// PANTOSIM_SIMD_NAMESPACE, PANTOSIM_SIMD_NAME and PANTOSIM_SIMD_LANES defined; the compiler
+// PANTOSIM_SIMD_NAMESPACE, PANTOSIM_SIMD_NAME, PANTOSIM_SIMD_LANES and PANTOSIM_SIMD_HALF (the
+// half-lane variant's Kernels address, or nullptr) defined, twice: the half variant first; the compiler
 // vectorises the loops over lanes for the instruction set of that file. No header included.
 
 namespace pantosim::simd::PANTOSIM_SIMD_NAMESPACE {
@@ -158,8 +159,11 @@ inline void product_row(int nu, const int* __restrict dist, int rows, int r,
   constexpr int P = kLanes;
   if constexpr (NU > 0) nu = NU;
   const long rp = static_cast<long>(r) * P;
+  // The sum starts from 0, not from the diagonal's product, so that each term is contracted
+  // one way only, fma(l, x, s), whatever the lane count (the variants with half the lanes must
+  // agree bit for bit; docs/fe-model.md, "Threads").
   double s[P];
-  for (int j = 0; j < P; ++j) s[j] = diag[rp + j] * x[rp + j];
+  for (int j = 0; j < P; ++j) s[j] = 0.0 + diag[rp + j] * x[rp + j];
   for (int u = 0; u < nu; ++u) {
     const int c = r - dist[u];
     if (kChecked && c < 0) continue;
@@ -518,7 +522,8 @@ void modal_rate(int n, int points, const double* __restrict shapes, const double
 const Kernels& kernels() {
   static const Kernels k{PANTOSIM_SIMD_NAME, kLanes,        &lane_solve,      &spike_correct,
                          &lane_product,      &correct,      &correct_predict, &mode_shapes,
-                         &rk4_update,        &modal_motion, &modal_rate,      &rk4_stage_motion};
+                         &rk4_update,        &modal_motion, &modal_rate,      &rk4_stage_motion,
+                         PANTOSIM_SIMD_HALF};
   return k;
 }
 

@@ -21,6 +21,7 @@
 #include "../simd/kernels.hpp"
 #include "pantosim/error.hpp"
 #include "pantosim/simulation/simulation.hpp"
+#include "pantosim/task_team.hpp"
 
 namespace pantosim {
 namespace {
@@ -209,7 +210,7 @@ double locate_on(const FeDynamics& m, double x, double reference, int slot, FeCo
 
 FeDynamics make_fe_dynamics(const FeLine& line, const IntegratorConfig& integrator,
                             double time_step, const std::vector<double>& snapshot_positions,
-                            const std::vector<double>& support_positions) {
+                            const std::vector<double>& support_positions, int threads) {
   const FeModel& model = line.model;
   const FeStatics& statics = line.statics;
   const CatenaryModel& cat = model.catenary;
@@ -263,11 +264,12 @@ FeDynamics make_fe_dynamics(const FeLine& line, const IntegratorConfig& integrat
     d.dropper_can_slack.push_back(fd.slack ? 1 : 0);
     d.static_slack.push_back(s.taut ? 0 : 1);
   }
-  if (!d.solver.factor(d.iteration_base)) {
+  if (!d.solver.factor(d.iteration_base, {}, threads >= 2 ? 2 : 1)) {
     throw SimulationError(
         "the FE iteration matrix is not positive definite (check the dropper "
         "and support stiffnesses)");
   }
+  d.threads = d.solver.full_factor().groups();
   // The stored order of the state vectors: the solver's, in which the products are made too.
   d.stiffness_product = StoredBandedProduct(d.stiffness, d.solver.full_factor());
   if (!d.lumped) d.mass_product = StoredBandedProduct(d.mass, d.solver.full_factor());
@@ -470,28 +472,38 @@ void FeDynamics::solve_free(FeData& d, int pass, std::span<double> height0,
         (1.0 + alpha) * dropper_correction(*this, k, d.up, d.trial_slack[k] != 0);
   }
   apply_corrections(1.0);
-  d.solver.solve_stored(base, d.a.data());
-  ++statistics.solves;
-  // Local responses to unit contact loads and the compliance between contact points.
+  // The local responses to unit contact loads (model order, in their own vectors) while the
+  // full solve runs: with a team, in the time the other thread takes for its part.
   const int P = static_cast<int>(d.next_contact.size());
+  const auto responses = [&] {
+    for (int p = 0; p < P; ++p) {
+      const FeContactPoint& c = d.next_contact[static_cast<size_t>(p)];
+      Eigen::VectorXd& s = d.response[static_cast<size_t>(p)];
+      for (int i = d.response_first[static_cast<size_t>(p)];
+           i <= d.response_last[static_cast<size_t>(p)]; ++i)
+        s(i) = 0.0;
+      int idx[4];
+      double val[4];
+      int count = 0;
+      for (int j = 0; j < 4; ++j) {
+        if (c.dofs[static_cast<size_t>(j)] < 0) continue;
+        idx[count] = c.dofs[static_cast<size_t>(j)];
+        val[count] = c.shape[static_cast<size_t>(j)];
+        ++count;
+      }
+      d.solver.solve_local(idx, val, count, kLocalTolerance, s.data(), d.work.data(),
+                           d.response_first[static_cast<size_t>(p)],
+                           d.response_last[static_cast<size_t>(p)]);
+    }
+  };
+  const Alongside alongside{[](void* f) { (*static_cast<decltype(responses)*>(f))(); },
+                            const_cast<void*>(static_cast<const void*>(&responses))};
+  d.solver.solve_stored(base, d.a.data(), d.team, &alongside);
+  ++statistics.solves;
+  // The wire's motion at the contact points without contact forces, and the compliance
+  // between them.
   for (int p = 0; p < P; ++p) {
     const FeContactPoint& c = d.next_contact[static_cast<size_t>(p)];
-    Eigen::VectorXd& s = d.response[static_cast<size_t>(p)];
-    for (int i = d.response_first[static_cast<size_t>(p)];
-         i <= d.response_last[static_cast<size_t>(p)]; ++i)
-      s(i) = 0.0;
-    int idx[4];
-    double val[4];
-    int count = 0;
-    for (int j = 0; j < 4; ++j) {
-      if (c.dofs[static_cast<size_t>(j)] < 0) continue;
-      idx[count] = c.dofs[static_cast<size_t>(j)];
-      val[count] = c.shape[static_cast<size_t>(j)];
-      ++count;
-    }
-    d.solver.solve_local(idx, val, count, kLocalTolerance, s.data(), d.work.data(),
-                         d.response_first[static_cast<size_t>(p)],
-                         d.response_last[static_cast<size_t>(p)]);
     height0[static_cast<size_t>(p)] =
         contact_value(c, d.up) + beta * dt * dt * contact_value(c, d.a);
     velocity0[static_cast<size_t>(p)] = contact_value(c, d.vp) + gamma * dt * contact_value(c, d.a);
@@ -599,7 +611,29 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
   // products exact again (it needs u, v, a first).
   const simd::Kernels& kernels = simd::simd_kernels();
   const bool fuse = (step + 1) % kStiffnessResync != 0;
-  const double finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
+  // With a team, each member takes one group of the solver's lanes (the last also the
+  // separators): the pass is entry by entry, so the split changes no result.
+  double finite = 0.0;
+  if (d.team != nullptr && threads > 1 && d.team->size() >= threads) {
+    const BandedPartitionedLdlt& layout = d.solver.full_factor();
+    double part[2] = {0.0, 0.0};
+    const auto pass = [&](int member) {
+      if (member >= threads) return;
+      const int begin = layout.group_begin(member);
+      const int end = member == threads - 1 ? sc.n : layout.group_begin(member + 1);
+      simd::StepPass range = sc;
+      range.n = end - begin;
+      for (double** v :
+           {&range.u, &range.v, &range.a, &range.w, &range.kv, &range.up, &range.vp, &range.base})
+        *v += begin;
+      range.mass += begin;
+      part[member] = fuse ? kernels.correct_predict(range) : kernels.correct(range);
+    };
+    d.team->run(pass);
+    finite = part[0] + part[1];
+  } else {
+    finite = fuse ? kernels.correct_predict(sc) : kernels.correct(sc);
+  }
   d.predicted = fuse;
   d.state_stored = !fuse;
   if (fuse) add_sparse_forces(*this, d, d.factored_slack);  // the pass gave the linear part
@@ -656,6 +690,7 @@ FeData FeDynamics::carry_over(const FeDynamics& from, FeData& old) const {
     if (k_old < old_origin.size() && old_origin[k_old] == origin[k]) d.slack[k] = old.slack[k_old];
   }
   d.trial_slack = d.slack;
+  d.team = old.team;
   d.factored_slack.clear();  // the next begin_passes() updates the solver for these states
   d.state_stored = true;
   d.predicted = false;  // the next predict() makes the products exact

@@ -104,6 +104,10 @@ RunPlan validate_run(const CatenaryModel& model, const RunConfig& run, std::size
   std::sort(plan.snapshot_steps.begin(), plan.snapshot_steps.end());
   plan.snapshot_steps.erase(std::unique(plan.snapshot_steps.begin(), plan.snapshot_steps.end()),
                             plan.snapshot_steps.end());
+  if (run.threads < 1 || run.threads > 256) {
+    fail("run.threads", std::to_string(run.threads),
+         "must be an integer in 1..256 (the FE step uses up to 2)");
+  }
   if (run.snapshot_points < 0 || run.snapshot_points > 1000000) {
     fail("run.snapshot_points", std::to_string(run.snapshot_points),
          "must be in 0..1000000 (0 = one per metre)");

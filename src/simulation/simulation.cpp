@@ -10,6 +10,7 @@
 //    pantograph states and the forces (Newton, finite-difference Jacobian).
 
 #include "pantosim/simulation/simulation.hpp"
+#include "pantosim/task_team.hpp"
 
 #include <fmt/format.h>
 
@@ -752,8 +753,9 @@ void move_window(const RunModel& m, RunData& d) {
   const FeLine& whole = *m.line->fe();
   auto line = std::make_shared<const FeLine>(
       fe_window(whole, w.start, w.end, whole.model.fe.moving_window_absorbing));
-  auto dynamics = std::make_shared<const FeDynamics>(make_fe_dynamics(
-      *line, m.integrator, m.schedule.time_step, m.snapshot_positions, m.support_positions));
+  auto dynamics = std::make_shared<const FeDynamics>(
+      make_fe_dynamics(*line, m.integrator, m.schedule.time_step, m.snapshot_positions,
+                       m.support_positions, m.threads));
   FeData data = dynamics->carry_over(from, std::get<FeData>(d.line));
   const double leading = m.schedule.leading_position(run_time(m, d));
   const ContactLayout& cl = m.contacts;
@@ -795,6 +797,7 @@ RunModel prepare_run(const CatenaryLine& line, std::vector<MovingPantograph> pan
   RunModel m;
   m.line = &line;
   m.integrator = check_integrator(line, run.integrator);
+  m.threads = run.threads;
   const CatenaryModel& cat = line.catenary();
   // The shared run checks; the modal RK4 adds its step limit (the FE scheme is implicit).
   const RunPlan plan = line.modal() != nullptr
@@ -854,7 +857,7 @@ RunModel prepare_run(const CatenaryLine& line, std::vector<MovingPantograph> pan
       first = m.fe_window_line.get();
     }
     m.dynamics = make_fe_dynamics(*first, m.integrator, run.time_step, m.snapshot_positions,
-                                  m.support_positions);
+                                  m.support_positions, m.threads);
   }
 
   // Actuators: the ones a controller drives, with their rate, delay, lag, saturation, sensor.
@@ -958,6 +961,12 @@ RunData make_run_data(const RunModel& m) {
   } else {
     const FeDynamics& fe = std::get<FeDynamics>(m.dynamics);
     d.line = fe.make_data(C, m.contacts.slot);
+    if (m.threads > 1) {
+      // The team serves every window of a moving window; a window too small to be split leaves
+      // it idle (its constants then use one thread).
+      d.team = std::make_shared<TaskTeam>(std::min(m.threads, 2));
+      std::get<FeData>(d.line).team = d.team.get();
+    }
     const int unknowns = m.pantograph_state_size + C;
     s.rate = s.rate_trial = Eigen::VectorXd::Zero(m.pantograph_state_size);
     s.z = s.z_trial = s.residual = s.residual_trial = s.dz = Eigen::VectorXd::Zero(unknowns);

@@ -89,6 +89,14 @@ class BandedRows {
 };
 
 class BandedPartitionedLdlt;
+class TaskTeam;
+
+/// Work a solve does on its calling thread while another thread solves its part
+/// (BandedPartitionedLdlt::solve_stored): call(context).
+struct Alongside {
+  void (*call)(void*) = nullptr;
+  void* context = nullptr;
+};
 
 /// y = A x for a symmetric banded A with x and y in the storage order of a
 /// BandedPartitionedLdlt (no reordering, for the FE step's vectors): the entries inside one
@@ -105,10 +113,12 @@ class StoredBandedProduct {
   void multiply(const double* x, double* y) const;
 
  private:
-  int rows_ = 0;   ///< rows per interior block (0: not partitioned, `whole_` is used)
-  int lanes_ = 1;  ///< interior blocks
-  int size_ = 0;   ///< storage size
+  int rows_ = 0;    ///< rows per interior block (0: not partitioned, `whole_` is used)
+  int lanes_ = 1;   ///< interior blocks
+  int groups_ = 1;  ///< groups of lanes (the layout's)
+  int size_ = 0;    ///< storage size
   const void* kernels_ = nullptr;
+  const void* group_kernels_ = nullptr;  ///< the layout's kernels of one group
   BandedRows whole_;
   std::vector<int> distance_;    ///< distances from the diagonal in the lanes kernel
   AlignedDoubles lower_, diag_;  ///< compact lane layout (simd/kernels.hpp, lane_product)
@@ -160,17 +170,30 @@ class BandedLdlt {
 /// the FE step have fast-decaying inverses, so the spikes are a few dozen rows long.
 /// Results agree with BandedLdlt to round-off. Falls back to it for small n. The solves use
 /// scratch held by the object: one object must not be solved from two threads at once.
+///
+/// With `groups` = 2 the blocks are stored as two groups of half the lanes each, one after the
+/// other, which two threads solve at once (solve_stored() with a TaskTeam): the same blocks, the
+/// same arithmetic, the same results bit for bit, each thread on its own memory.
 class BandedPartitionedLdlt {
  public:
   friend class StoredBandedProduct;
   /// Factorise (allocates); returns false if the matrix is not positive definite.
   /// `variant` names the SIMD kernels to use (one of available_simd_variants(); empty: the
-  /// default, simd_variant()).
-  bool factor(const BandedMatrix& a, std::string_view variant = {});
+  /// default, simd_variant()); `groups` is 1 or 2 (2 is taken as 1 where the variant has no
+  /// half-lane kernels or the matrix is too small to be partitioned).
+  bool factor(const BandedMatrix& a, std::string_view variant = {}, int groups = 1);
   bool ok() const { return ok_; }
   int size() const { return n_; }
   /// Interior blocks solved together (1 when the plain factorisation is used).
   int lanes() const { return partitioned_ ? lanes_ : 1; }
+  /// Groups of lanes stored apart (1 or 2).
+  int groups() const { return groups_; }
+  /// Storage index of the first interior row of group g <= groups() (groups(): the start of
+  /// the separators, storage_size() when not partitioned). Group g owns [group_begin(g),
+  /// group_begin(g + 1)).
+  int group_begin(int g) const {
+    return partitioned_ ? g * rows_ * (lanes_ / groups_) : (g == 0 ? 0 : n_);
+  }
   /// Rows of each block that the spikes reach (from its top and from its bottom, together):
   /// the cost of the correction step, per lane and separator unknown.
   int spike_rows() const { return top_rows_ + bottom_rows_; }
@@ -184,16 +207,31 @@ class BandedPartitionedLdlt {
   /// Where unknown i (natural order) is stored.
   int storage_index(int i) const;
   /// x = A^{-1} rhs with both in the storage order (length storage_size(); padding zero in rhs,
-  /// and then in x), rhs and x distinct. Does not allocate.
-  void solve_stored(const double* rhs, double* x) const;
+  /// and then in x), rhs and x distinct. Does not allocate. With two groups and a `team` of at
+  /// least two, the groups' lanes are solved by two of its members at once. `alongside`, if
+  /// given, is called once on the calling thread while the interiors are solved (after its own
+  /// group, while the other member finishes): work of the caller's that touches neither rhs,
+  /// x nor this object.
+  void solve_stored(const double* rhs, double* x, TaskTeam* team = nullptr,
+                    const Alongside* alongside = nullptr) const;
 
  private:
+  /// Index of entry `unit` (< `units`, per lane) of `lane` in an array interleaved by lanes
+  /// within each group, the groups one after the other: unit * lanes + lane for one group.
+  size_t lane_at(size_t unit, int lane, size_t units) const {
+    const size_t width = static_cast<size_t>(lanes_ / groups_);
+    const size_t g = static_cast<size_t>(lane) / width;
+    return (g * units + unit) * width + static_cast<size_t>(lane) % width;
+  }
+
   int n_ = 0;
   int b_ = 0;
   int lanes_ = 1;
-  const void* kernels_ = nullptr;  ///< the simd::Kernels in use
-  int rows_ = 0;                   ///< rows per interior block (the last one padded)
-  bool partitioned_ = false;       ///< false: `whole_` holds the factor
+  int groups_ = 1;
+  const void* kernels_ = nullptr;        ///< the simd::Kernels in use
+  const void* group_kernels_ = nullptr;  ///< those of one group (half the lanes with two)
+  int rows_ = 0;                         ///< rows per interior block (the last one padded)
+  bool partitioned_ = false;             ///< false: `whole_` holds the factor
   bool ok_ = false;
   BandedLdlt whole_;
   std::vector<int> start_;        ///< first row of each interior block
@@ -232,9 +270,9 @@ class BandedPartitionedLdlt {
 /// A. Results agree with factorising the updated matrix to the local solves' truncation.
 class BandedUpdatedSolver {
  public:
-  /// Factorise A (both factors: partitioned for full solves, one-sided for local ones); returns
-  /// false if A is not positive definite. Clears the updates.
-  bool factor(const BandedMatrix& a, std::string_view variant = {});
+  /// Factorise A (both factors: partitioned for full solves, in `groups` groups of lanes, and
+  /// one-sided for local ones); returns false if A is not positive definite. Clears the updates.
+  bool factor(const BandedMatrix& a, std::string_view variant = {}, int groups = 1);
   bool ok() const { return full_.ok() && local_.ok(); }
   int size() const { return full_.size(); }
   /// Replace the rank-one terms: term k couples `upper[k]` and `lower[k]` (-1: none) with
@@ -250,8 +288,10 @@ class BandedUpdatedSolver {
   /// x <- (A + updates)^{-1} x, x of length n. Does not allocate.
   void solve(double* x) const;
   /// x = (A + updates)^{-1} rhs in the partitioned factor's storage order
-  /// (BandedPartitionedLdlt::solve_stored).
-  void solve_stored(const double* rhs, double* x) const;
+  /// (BandedPartitionedLdlt::solve_stored, with its `team` and `alongside`; the updates'
+  /// correction follows, after `alongside`).
+  void solve_stored(const double* rhs, double* x, TaskTeam* team = nullptr,
+                    const Alongside* alongside = nullptr) const;
   int storage_size() const { return full_.storage_size(); }
   int storage_index(int i) const { return full_.storage_index(i); }
   /// As BandedLdlt::solve_local, for the updated matrix: writes x into `out` over the returned

@@ -38,8 +38,11 @@ struct RunConfig {
   std::vector<double> snapshot_times;  ///< s, times of wire-shape snapshots
   double snapshot_interval = 0.0;      ///< s, > 0 adds snapshots every interval from t = 0
   int snapshot_points = 0;             ///< samples along the line per snapshot; 0 = 1 per metre + 1
-  IntegratorConfig integrator;         ///< time integration (default: the method's own)
-  StatisticsWindow window;             ///< statistics window
+  /// Threads of one run, >= 1: the FE step shares its full solve and its vector pass between
+  /// two (more are not used; nor by the modal method). Results do not depend on it.
+  int threads = 1;
+  IntegratorConfig integrator;  ///< time integration (default: the method's own)
+  StatisticsWindow window;      ///< statistics window
 };
 
 template <class V>
@@ -69,6 +72,7 @@ void visit_fields(V& v, RunConfig& r) {
   v.field("snapshot_times_s", r.snapshot_times, "times of wire-shape snapshots, s");
   v.field("snapshot_interval_s", r.snapshot_interval, "snapshot every interval, s (0 = none)");
   v.field("snapshot_points", r.snapshot_points, "samples along the line per snapshot");
+  v.field("threads", r.threads, "threads of one run (the FE step uses up to 2)");
   v.table("integrator", r.integrator);
   v.table("window", r.window);
 }

@@ -133,6 +133,7 @@ struct RunModel {
   const CatenaryLine* line = nullptr;  ///< the catenary
   RunSchedule schedule;                ///< speed, step, step counts, output stride, snapshots
   IntegratorConfig integrator;         ///< the scheme in use (defaults resolved)
+  int threads = 1;                     ///< RunConfig::threads (the FE step uses up to 2)
   std::vector<MovingPantograph> pantographs;  ///< in input order
   ContactLayout contacts;                     ///< every contact point
   int state_size = 0;                         ///< length of RunData::state
@@ -202,6 +203,9 @@ struct RunData {
   size_t fe_window = 0;
   std::shared_ptr<const FeLine> fe_window_line;
   std::shared_ptr<const FeDynamics> fe_window_dynamics;
+  /// FE: the threads that share each step (FeData::team), when the method's constants use more
+  /// than one (FeDynamics::threads).
+  std::shared_ptr<TaskTeam> team;
   RunScratch scratch;        ///< the loop's work space
   RunStatistics statistics;  ///< counters
   SimulationResult result;   ///< filled as the run goes
