@@ -40,12 +40,15 @@ class TaskTeam {
  private:
   void serve(int member);
 
-  std::vector<std::thread> helpers_;
-  void (*task_)(void*, int) = nullptr;
+  // The words the members spin on each have a cache line of their own (and nothing else of the
+  // process shares them): a write to a neighbour while a member spins would move the line back
+  // and forth between the cores at every write.
+  alignas(64) std::atomic<unsigned> generation_{0};  ///< one more per run(); 0 = no work yet
+  void (*task_)(void*, int) = nullptr;                 ///< written before generation_ moves
   void* context_ = nullptr;
-  std::atomic<unsigned> generation_{0};  ///< one more per run(); 0 stays "no work yet"
-  std::atomic<int> pending_{0};          ///< helpers still on the current task
   std::atomic<bool> stop_{false};
+  alignas(64) std::atomic<int> pending_{0};  ///< helpers still on the current task
+  alignas(64) std::vector<std::thread> helpers_;
 #if defined(__linux__)
   pthread_t owner_{};     ///< the thread that made the team (bound to a CPU while it lives)
   bool counted_ = false;  ///< counted in that thread's teams
