@@ -44,7 +44,7 @@ class TaskTeam {
   // process shares them): a write to a neighbour while a member spins would move the line back
   // and forth between the cores at every write.
   alignas(64) std::atomic<unsigned> generation_{0};  ///< one more per run(); 0 = no work yet
-  void (*task_)(void*, int) = nullptr;                 ///< written before generation_ moves
+  void (*task_)(void*, int) = nullptr;               ///< written before generation_ moves
   void* context_ = nullptr;
   std::atomic<bool> stop_{false};
   alignas(64) std::atomic<int> pending_{0};  ///< helpers still on the current task

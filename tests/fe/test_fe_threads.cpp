@@ -121,8 +121,7 @@ TEST(FeThreads, TwoGroupsSolveAndMultiplyExactlyAsOne) {
 }
 
 // A case file as written, shortened, with run.threads set.
-SimulationResult run_with_threads(const std::string& file, std::vector<Override> set,
-                                  int threads) {
+SimulationResult run_with_threads(const std::string& file, std::vector<Override> set, int threads) {
   set.push_back({"run.threads", std::to_string(threads)});
   const Case c = read_case(test::kCases + file, set);
   const CatenaryLine line = build_line(c.catenary);
@@ -154,23 +153,26 @@ TEST(FeThreads, RunsGiveTheSameResultsBitForBitOnOneThreadOrTwo) {
   // The 2015 benchmark over its first spans (lumped and consistent mass), and the 2 km line
   // with its moving window far enough for two moves.
   const Override x_min{"run.window.x_min_m", "20"};
+  expect_same_runs("standards/benchmark-2015-320.toml", {{"run.end_m", "150"},
+                                                         x_min,
+                                                         {"run.window.x_max_m", "150"},
+                                                         {"run.snapshot_interval_s", "0.2"}});
   expect_same_runs("standards/benchmark-2015-320.toml",
-                   {{"run.end_m", "150"}, x_min, {"run.window.x_max_m", "150"},
-                    {"run.snapshot_interval_s", "0.2"}});
-  expect_same_runs("standards/benchmark-2015-320.toml",
-                   {{"run.end_m", "120"}, x_min, {"run.window.x_max_m", "120"},
+                   {{"run.end_m", "120"},
+                    x_min,
+                    {"run.window.x_max_m", "120"},
                     {"catenary.fe.mass_matrix", "\"consistent\""}});
-  expect_same_runs("examples/long-line-2km.toml",
-                   {{"run.end_m", "480"}, {"run.window.x_min_m", "300"},
-                    {"run.window.x_max_m", "480"}});
+  expect_same_runs(
+      "examples/long-line-2km.toml",
+      {{"run.end_m", "480"}, {"run.window.x_min_m", "300"}, {"run.window.x_max_m", "480"}});
 }
 
 TEST(FeThreads, SteppingOnTwoThreadsAllocatesNothing) {
-  const Case c = read_case(test::kCases + "standards/benchmark-2015-320.toml",
-                           {{"run.end_m", "100"},
-                            {"run.window.x_min_m", "20"},
-                            {"run.window.x_max_m", "100"},
-                            {"run.threads", "2"}});
+  const Case c =
+      read_case(test::kCases + "standards/benchmark-2015-320.toml", {{"run.end_m", "100"},
+                                                                     {"run.window.x_min_m", "20"},
+                                                                     {"run.window.x_max_m", "100"},
+                                                                     {"run.threads", "2"}});
   const CatenaryLine line = build_line(c.catenary);
   const RunModel model = prepare_run(line, c.pantographs, c.run);
   ASSERT_EQ(std::get<FeDynamics>(model.dynamics).threads, 2);
