@@ -13,12 +13,6 @@ namespace {
 // step's serial part between two parallel ones takes tens of microseconds).
 constexpr int kSpins = 1 << 15;
 
-inline void relax() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#endif
-}
-
 }  // namespace
 
 #if defined(__linux__)
@@ -89,7 +83,7 @@ void TaskTeam::serve(int member) {
     unsigned now = generation_.load(std::memory_order_acquire);
     for (int spin = 0; now == seen; ++spin) {
       if (spin < kSpins) {
-        relax();
+        TaskTeam::relax();
       } else {
         generation_.wait(seen, std::memory_order_acquire);
       }
@@ -115,7 +109,7 @@ void TaskTeam::run(void (*task)(void*, int), void* context) {
   task(context, 0);
   for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin) {
     if (spin < kSpins) {
-      relax();
+      TaskTeam::relax();
     } else {
       std::this_thread::yield();
     }

@@ -26,6 +26,14 @@ class TaskTeam {
 
   int size() const { return static_cast<int>(helpers_.size()) + 1; }
 
+  /// One step of a spin-wait (the processor's pause hint), for members that wait for each other
+  /// inside a task.
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+
   /// task(context, i) for every member i < size() at once, member 0 on the calling thread;
   /// returns when all are done. Calls do not overlap (one thread drives the team). Tasks must
   /// not throw.

@@ -4,6 +4,7 @@
 #include "pantosim/task_team.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -104,7 +105,7 @@ void BandedRows::multiply(const double* x, double* y) const {
 }
 
 StoredBandedProduct::StoredBandedProduct(const BandedMatrix& a, const BandedPartitionedLdlt& layout)
-    : size_(layout.storage_size()), kernels_(layout.kernels_) {
+    : size_(layout.storage_size()) {
   if (a.size() != layout.size()) {
     throw std::invalid_argument("StoredBandedProduct: the matrix and the layout differ in size");
   }
@@ -412,7 +413,6 @@ std::vector<std::string> available_simd_variants() {
 
 bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view variant, int groups) {
   const simd::Kernels& k = variant.empty() ? simd::simd_kernels() : kernels_named(variant);
-  kernels_ = &k;
   n_ = a.size();
   b_ = a.bandwidth();
   ok_ = false;
@@ -657,74 +657,93 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x, TaskTeam*
   double* xs = x + static_cast<size_t>(m) * P;  // the separators, after the interleaved blocks
   const double* fs = rhs + static_cast<size_t>(m) * P;
   for (int s = 0; s < ns; ++s) sx[s] = fs[s];
-  // The interiors, each group of lanes by the kernels of its width: with two groups and a team,
-  // by two threads at once (no two write the same cache line: a group's rows fill whole lines
-  // when m is even, and otherwise share at most one line at the boundary).
+  // Three phases: the interiors, each group of lanes by the kernels of its width; the
+  // separators from them; each group's spikes. With two groups and a team, each member takes
+  // one group's interiors and spikes, so that the spike rows stay in the cache of the thread
+  // that solved and will next pass over them, and the calling thread the separators in
+  // between (no two write the same cache line: a group's rows fill whole lines when m is even,
+  // and otherwise share one line at the boundary).
   const auto* kernels = static_cast<const simd::Kernels*>(group_kernels_);
   const size_t width = static_cast<size_t>(P / groups_);
+  const size_t ub = static_cast<size_t>(b);
   const auto interiors = [&](int g) {
     const size_t rows = static_cast<size_t>(m) * width * static_cast<size_t>(g);
-    kernels->lane_solve(b, m,
-                        lane_lower_.data() + rows * static_cast<size_t>(b) +
-                            static_cast<size_t>(g) * static_cast<size_t>(b * b) * width,
+    kernels->lane_solve(b, m, lane_lower_.data() + (rows + static_cast<size_t>(g * b) * width) * ub,
                         lane_inv_diag_.data() + rows, rhs + rows, x + rows);
   };
-  if (groups_ > 1 && team != nullptr && team->size() >= groups_) {
-    const auto task = [&](int member) {
-      if (member < groups_) interiors(member);
-      if (member == 0) call_alongside();
-    };
-    team->run(task);
-  } else {
-    for (int g = 0; g < groups_; ++g) interiors(g);
-    call_alongside();
-  }
-  // Separators: (A_S - E^T G) x_S = f_S - E^T y, then x_I = y - G x_S.
-  for (int s = 0; s < ns; ++s) {
-    double v = sx[s];
-    for (int c = coupling_begin_[static_cast<size_t>(s)];
-         c < coupling_begin_[static_cast<size_t>(s) + 1]; ++c) {
-      v -= coupling_value_[static_cast<size_t>(c)] * x[coupling_row_[static_cast<size_t>(c)]];
-    }
-    sx[s] = v;
-  }
-  // The Cholesky factor L by rows for the forward pass, L^T by rows for the backward one. The
-  // Schur complement is block tridiagonal (block j's spikes couple separators j - 1 and j), so
-  // L is block bidiagonal: row s has no entries left of the block before its own.
-  const double* l = schur_.data();
-  const double* lt = schur_t_.data();
-  const double* inv = schur_inv_diag_.data();
-  for (int s = 0; s < ns; ++s) {
-    double v = sx[s];
-    for (int t = std::max(0, (s / b - 1) * b); t < s; ++t)
-      v -= l[static_cast<size_t>(s) * ns + t] * sx[t];
-    sx[s] = v * inv[s];
-  }
-  for (int s = ns - 1; s >= 0; --s) {
-    double v = sx[s];
-    const int end = std::min(ns, (s / b + 2) * b);
-    for (int t = s + 1; t < end; ++t) v -= lt[static_cast<size_t>(s) * ns + t] * sx[t];
-    sx[s] = v * inv[s];
-  }
-  for (int s = 0; s < ns; ++s) xs[s] = sx[s];
-  // x_I -= G x_S, row by row over the lanes: block j sees the separator above it (unknowns of
-  // block j - 1) at its top and the one below (block j) at its bottom.
   double* above = side_x_.data();
-  double* below = above + static_cast<size_t>(b) * P;
-  const size_t ub = static_cast<size_t>(b);
-  for (int q = 0; q < b; ++q) {
-    for (int j = 0; j < P; ++j) {
-      above[lane_at(static_cast<size_t>(q), j, ub)] = j > 0 ? sx[(j - 1) * b + q] : 0.0;
-      below[lane_at(static_cast<size_t>(q), j, ub)] = j < P - 1 ? sx[j * b + q] : 0.0;
+  double* below = above + ub * static_cast<size_t>(P);
+  const auto separators = [&] {
+    // (A_S - E^T G) x_S = f_S - E^T y, then x_I = y - G x_S.
+    for (int s = 0; s < ns; ++s) {
+      double v = sx[s];
+      for (int c = coupling_begin_[static_cast<size_t>(s)];
+           c < coupling_begin_[static_cast<size_t>(s) + 1]; ++c) {
+        v -= coupling_value_[static_cast<size_t>(c)] * x[coupling_row_[static_cast<size_t>(c)]];
+      }
+      sx[s] = v;
     }
-  }
-  for (size_t g = 0; g < static_cast<size_t>(groups_); ++g) {
+    // The Cholesky factor L by rows for the forward pass, L^T by rows for the backward one. The
+    // Schur complement is block tridiagonal (block j's spikes couple separators j - 1 and j),
+    // so L is block bidiagonal: row s has no entries left of the block before its own.
+    const double* l = schur_.data();
+    const double* lt = schur_t_.data();
+    const double* inv = schur_inv_diag_.data();
+    for (int s = 0; s < ns; ++s) {
+      double v = sx[s];
+      for (int t = std::max(0, (s / b - 1) * b); t < s; ++t)
+        v -= l[static_cast<size_t>(s) * ns + t] * sx[t];
+      sx[s] = v * inv[s];
+    }
+    for (int s = ns - 1; s >= 0; --s) {
+      double v = sx[s];
+      const int end = std::min(ns, (s / b + 2) * b);
+      for (int t = s + 1; t < end; ++t) v -= lt[static_cast<size_t>(s) * ns + t] * sx[t];
+      sx[s] = v * inv[s];
+    }
+    for (int s = 0; s < ns; ++s) xs[s] = sx[s];
+    // Block j sees the separator above it (unknowns of block j - 1) at its top and the one
+    // below (block j) at its bottom.
+    for (int q = 0; q < b; ++q) {
+      for (int j = 0; j < P; ++j) {
+        above[lane_at(static_cast<size_t>(q), j, ub)] = j > 0 ? sx[(j - 1) * b + q] : 0.0;
+        below[lane_at(static_cast<size_t>(q), j, ub)] = j < P - 1 ? sx[j * b + q] : 0.0;
+      }
+    }
+  };
+  // x_I -= G x_S, row by row over the lanes of group g.
+  const auto spikes = [&](int group) {
+    const size_t g = static_cast<size_t>(group);
     const size_t rows = static_cast<size_t>(m) * width * g;
     kernels->spike_correct(b, top_rows_, top_spikes_.data() + g * top_rows_ * ub * width,
                            above + g * ub * width, x + rows);
     kernels->spike_correct(b, bottom_rows_, bottom_spikes_.data() + g * bottom_rows_ * ub * width,
                            below + g * ub * width,
                            x + rows + static_cast<size_t>(m - bottom_rows_) * width);
+  };
+  if (groups_ > 1 && team != nullptr && team->size() >= groups_) {
+    std::atomic<int> solved{0};      // the other members' interiors done
+    std::atomic<bool> ready{false};  // the separators known
+    const auto task = [&](int member) {
+      if (member >= groups_) return;
+      interiors(member);
+      if (member == 0) {
+        call_alongside();
+        while (solved.load(std::memory_order_acquire) < groups_ - 1) TaskTeam::relax();
+        separators();
+        ready.store(true, std::memory_order_release);
+      } else {
+        solved.fetch_add(1, std::memory_order_release);
+        while (!ready.load(std::memory_order_acquire)) TaskTeam::relax();
+      }
+      spikes(member);
+    };
+    team->run(task);
+  } else {
+    for (int g = 0; g < groups_; ++g) interiors(g);
+    call_alongside();
+    separators();
+    for (int g = 0; g < groups_; ++g) spikes(g);
   }
 }
 

@@ -117,8 +117,7 @@ class StoredBandedProduct {
   int lanes_ = 1;   ///< interior blocks
   int groups_ = 1;  ///< groups of lanes (the layout's)
   int size_ = 0;    ///< storage size
-  const void* kernels_ = nullptr;
-  const void* group_kernels_ = nullptr;  ///< the layout's kernels of one group
+  const void* group_kernels_ = nullptr;  ///< the layout's simd::Kernels of one group
   BandedRows whole_;
   std::vector<int> distance_;    ///< distances from the diagonal in the lanes kernel
   AlignedDoubles lower_, diag_;  ///< compact lane layout (simd/kernels.hpp, lane_product)
@@ -228,10 +227,10 @@ class BandedPartitionedLdlt {
   int b_ = 0;
   int lanes_ = 1;
   int groups_ = 1;
-  const void* kernels_ = nullptr;        ///< the simd::Kernels in use
-  const void* group_kernels_ = nullptr;  ///< those of one group (half the lanes with two)
-  int rows_ = 0;                         ///< rows per interior block (the last one padded)
-  bool partitioned_ = false;             ///< false: `whole_` holds the factor
+  /// The simd::Kernels of one group: the variant's, or its half-lane ones with two groups.
+  const void* group_kernels_ = nullptr;
+  int rows_ = 0;              ///< rows per interior block (the last one padded)
+  bool partitioned_ = false;  ///< false: `whole_` holds the factor
   bool ok_ = false;
   BandedLdlt whole_;
   std::vector<int> start_;        ///< first row of each interior block
