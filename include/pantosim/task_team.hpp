@@ -18,7 +18,9 @@ namespace pantosim {
 class TaskTeam {
  public:
   /// A team of `size` members (>= 1): the calling thread and size - 1 helper threads, which
-  /// live until the team is destroyed.
+  /// live until the team is destroyed. On Linux each member is bound to its own CPU of the
+  /// caller's set meanwhile (task_team.cpp); destroy the team on the thread that made it, which
+  /// gets its own CPU set back when the last of its teams goes.
   explicit TaskTeam(int size);
   ~TaskTeam();
   TaskTeam(const TaskTeam&) = delete;
