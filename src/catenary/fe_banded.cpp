@@ -667,7 +667,7 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x, TaskTeam*
   const size_t width = static_cast<size_t>(P / groups_);
   const size_t ub = static_cast<size_t>(b);
   const auto interiors = [&](int g) {
-    const size_t rows = static_cast<size_t>(m) * width * static_cast<size_t>(g);
+    const size_t rows = static_cast<size_t>(group_begin(g));
     kernels->lane_solve(b, m, lane_lower_.data() + (rows + static_cast<size_t>(g * b) * width) * ub,
                         lane_inv_diag_.data() + rows, rhs + rows, x + rows);
   };
@@ -714,7 +714,7 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x, TaskTeam*
   // x_I -= G x_S, row by row over the lanes of group g.
   const auto spikes = [&](int group) {
     const size_t g = static_cast<size_t>(group);
-    const size_t rows = static_cast<size_t>(m) * width * g;
+    const size_t rows = static_cast<size_t>(group_begin(group));
     kernels->spike_correct(b, top_rows_, top_spikes_.data() + g * top_rows_ * ub * width,
                            above + g * ub * width, x + rows);
     kernels->spike_correct(b, bottom_rows_, bottom_spikes_.data() + g * bottom_rows_ * ub * width,

@@ -269,7 +269,6 @@ FeDynamics make_fe_dynamics(const FeLine& line, const IntegratorConfig& integrat
         "the FE iteration matrix is not positive definite (check the dropper "
         "and support stiffnesses)");
   }
-  d.threads = d.solver.full_factor().groups();
   // The stored order of the state vectors: the solver's, in which the products are made too.
   d.stiffness_product = StoredBandedProduct(d.stiffness, d.solver.full_factor());
   if (!d.lumped) d.mass_product = StoredBandedProduct(d.mass, d.solver.full_factor());
@@ -496,8 +495,7 @@ void FeDynamics::solve_free(FeData& d, int pass, std::span<double> height0,
                            d.response_last[static_cast<size_t>(p)]);
     }
   };
-  const Alongside alongside{[](void* f) { (*static_cast<decltype(responses)*>(f))(); },
-                            const_cast<void*>(static_cast<const void*>(&responses))};
+  const Alongside alongside = Alongside::of(responses);
   d.solver.solve_stored(base, d.a.data(), d.team, &alongside);
   ++statistics.solves;
   // The wire's motion at the contact points without contact forces, and the compliance
@@ -614,8 +612,9 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
   // With a team, each member takes one group of the solver's lanes (the last also the
   // separators): the pass is entry by entry, so the split changes no result.
   double finite = 0.0;
+  const BandedPartitionedLdlt& layout = d.solver.full_factor();
+  const int threads = layout.groups();
   if (d.team != nullptr && threads > 1 && d.team->size() >= threads) {
-    const BandedPartitionedLdlt& layout = d.solver.full_factor();
     double part[2] = {0.0, 0.0};
     const auto pass = [&](int member) {
       if (member >= threads) return;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pantosim/catenary/fe_banded.hpp"
+#include "support/band_matrices.hpp"
 
 namespace pantosim {
 namespace {
@@ -32,18 +33,6 @@ BandedMatrix random_band(int n, int b, std::mt19937& generator) {
   return a;
 }
 
-// A band matrix like the FE step's iteration matrix: mass-dominated, so its inverse decays
-// fast and the partitioned solver's spikes are short.
-BandedMatrix mass_dominated_band(int n, int b, std::mt19937& generator) {
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  BandedMatrix a(n, b);
-  for (int i = 0; i < n; ++i) {
-    for (int j = std::max(0, i - b); j < i; ++j) a.add(i, j, 0.01 * uniform(generator));
-    a.add(i, i, 1.0 + 0.5 * std::abs(uniform(generator)));
-  }
-  return a;
-}
-
 TEST(FeBanded, PartitionedSolveMatchesTheMatrixForEveryVariant) {
   std::mt19937 generator(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -55,7 +44,7 @@ TEST(FeBanded, PartitionedSolveMatchesTheMatrixForEveryVariant) {
       for (int n : {3, 40 * b + 31, 40 * b + 80, 997, 2000}) {
         for (int kind = 0; kind < 2; ++kind) {
           const BandedMatrix a =
-              kind == 0 ? random_band(n, b, generator) : mass_dominated_band(n, b, generator);
+              kind == 0 ? random_band(n, b, generator) : test::mass_dominated_band(n, b, generator);
           BandedLdlt one;
           BandedPartitionedLdlt lanes;
           ASSERT_TRUE(one.factor(a));
@@ -100,7 +89,7 @@ TEST(FeBanded, StoredProductMatchesTheNaturalProductForEveryVariant) {
     for (int b = 1; b <= 7; ++b) {
       for (int n : {3, 40 * b + 31, 997, 2000}) {
         BandedPartitionedLdlt layout;
-        ASSERT_TRUE(layout.factor(mass_dominated_band(n, b, generator), variant));
+        ASSERT_TRUE(layout.factor(test::mass_dominated_band(n, b, generator), variant));
         for (int pb : {std::max(1, b - 1), b, b + 2}) {
           // Distance 1 rare (every 50th row), distance 2 empty, the others dense.
           BandedMatrix a(n, pb);
@@ -165,7 +154,7 @@ TEST(FeBanded, UpdatedSolverMatchesTheUpdatedMatrix) {
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   const int n = 3000;
   const int b = 5;
-  const BandedMatrix a = mass_dominated_band(n, b, generator);
+  const BandedMatrix a = test::mass_dominated_band(n, b, generator);
   BandedUpdatedSolver solver;
   ASSERT_TRUE(solver.factor(a));
   const std::vector<std::vector<int>> uppers{{100, 1500, 2995, 40}, {7, 2000}};

@@ -17,6 +17,7 @@
 #include "pantosim/simulation/simulation.hpp"
 #include "pantosim/task_team.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/band_matrices.hpp"
 #include "support/errors.hpp"
 #include "support/source_tree.hpp"
 
@@ -42,17 +43,6 @@ TEST(FeThreads, TeamRunsEveryMemberOnceMemberZeroOnTheCaller) {
   }
 }
 
-// A mass-dominated band matrix like the FE iteration matrix.
-BandedMatrix iteration_like(int n, int b, std::mt19937& generator) {
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  BandedMatrix a(n, b);
-  for (int i = 0; i < n; ++i) {
-    for (int j = std::max(0, i - b); j < i; ++j) a.add(i, j, 0.01 * uniform(generator));
-    a.add(i, i, 1.0 + 0.5 * std::abs(uniform(generator)));
-  }
-  return a;
-}
-
 TEST(FeThreads, TwoGroupsSolveAndMultiplyExactlyAsOne) {
   std::mt19937 generator(5);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -60,7 +50,7 @@ TEST(FeThreads, TwoGroupsSolveAndMultiplyExactlyAsOne) {
   for (const std::string& variant : available_simd_variants()) {
     for (int b : {1, 3, 5, 8}) {
       for (int n : {60 * b + 40, 997, 3001}) {
-        const BandedMatrix a = iteration_like(n, b, generator);
+        const BandedMatrix a = test::mass_dominated_band(n, b, generator);
         BandedPartitionedLdlt one;
         BandedPartitionedLdlt two;
         ASSERT_TRUE(one.factor(a, variant, 1));
@@ -92,8 +82,7 @@ TEST(FeThreads, TwoGroupsSolveAndMultiplyExactlyAsOne) {
         two.solve_stored(r2.data(), x2.data());
         int alongside_calls = 0;
         const auto count = [&alongside_calls] { ++alongside_calls; };
-        const Alongside alongside{[](void* f) { (*static_cast<decltype(count)*>(f))(); },
-                                  const_cast<void*>(static_cast<const void*>(&count))};
+        const Alongside alongside = Alongside::of(count);
         two.solve_stored(r2.data(), x3.data(), &team, &alongside);
         EXPECT_EQ(alongside_calls, 1);
         for (int i = 0; i < n; ++i) {
@@ -175,7 +164,7 @@ TEST(FeThreads, SteppingOnTwoThreadsAllocatesNothing) {
                                                                      {"run.threads", "2"}});
   const CatenaryLine line = build_line(c.catenary);
   const RunModel model = prepare_run(line, c.pantographs, c.run);
-  ASSERT_EQ(std::get<FeDynamics>(model.dynamics).threads, 2);
+  ASSERT_EQ(std::get<FeDynamics>(model.dynamics).solver.full_factor().groups(), 2);
   RunData d = make_run_data(model);
   ASSERT_NE(d.team, nullptr);
   test::allocations::start();

@@ -96,6 +96,13 @@ class TaskTeam;
 struct Alongside {
   void (*call)(void*) = nullptr;
   void* context = nullptr;
+
+  /// The callable f() (kept by reference: it must outlive the solve).
+  template <class F>
+  static Alongside of(const F& f) {
+    return {[](void* c) { (*static_cast<const F*>(c))(); },
+            const_cast<void*>(static_cast<const void*>(&f))};
+  }
 };
 
 /// y = A x for a symmetric banded A with x and y in the storage order of a

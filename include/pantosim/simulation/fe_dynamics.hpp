@@ -74,8 +74,9 @@ struct FeData {
   BandedUpdatedSolver solver;  ///< the run's factor of S0, updated for `factored_slack`
   std::vector<int> slot;  ///< per contact point: its contact wire, FeModel::contact_wires[slot]
   std::vector<FeContactPoint> contact;  ///< per contact point, at the current time
-  /// The threads that share the step's full solve and vector pass (FeDynamics::threads of
-  /// them; not owned: the run's, kept alive while the data is stepped), or nullptr: one thread.
+  /// The threads that share the step's full solve and vector pass, one per group of the
+  /// solver's lanes (docs/fe-model.md, "Threads"; not owned: the run's, kept alive while the
+  /// data is stepped), or nullptr: one thread.
   TaskTeam* team = nullptr;
 
   // ---- scratch of one step ----
@@ -91,19 +92,15 @@ struct FeData {
 /// The constants of one FE run. Holds a pointer to the line it was made from, which must
 /// outlive it.
 struct FeDynamics {
-  const FeLine* line = nullptr;     ///< mesh and statics
-  double alpha = 0.0;               ///< HHT alpha (0 = average acceleration)
-  double beta = 0.25;               ///< Newmark beta = (1 - alpha)^2 / 4
-  double gamma = 0.5;               ///< Newmark gamma = 1/2 - alpha
-  double rayleigh_mass = 0.0;       ///< 1/s
-  double rayleigh_stiffness = 0.0;  ///< s
-  int max_iterations = 30;          ///< dropper-state passes and contact iterations per step
-  bool lumped = true;               ///< diagonal mass matrix
-  double time_step = 0.0;           ///< s
-  /// Threads a step can use (1 or 2): the solver's lanes are stored in that many groups, and a
-  /// run's FeData::team of that size then shares the full solve and the vector pass between
-  /// them, with the same results bit for bit (docs/fe-model.md, "Threads").
-  int threads = 1;
+  const FeLine* line = nullptr;           ///< mesh and statics
+  double alpha = 0.0;                     ///< HHT alpha (0 = average acceleration)
+  double beta = 0.25;                     ///< Newmark beta = (1 - alpha)^2 / 4
+  double gamma = 0.5;                     ///< Newmark gamma = 1/2 - alpha
+  double rayleigh_mass = 0.0;             ///< 1/s
+  double rayleigh_stiffness = 0.0;        ///< s
+  int max_iterations = 30;                ///< dropper-state passes and contact iterations per step
+  bool lumped = true;                     ///< diagonal mass matrix
+  double time_step = 0.0;                 ///< s
   BandedMatrix stiffness;                 ///< K0, every dropper taut
   StoredBandedProduct stiffness_product;  ///< K0 x for stored x (the exact K0 up, K0 vp)
   BandedMatrix mass;                      ///< M, with dropper masses

@@ -203,8 +203,8 @@ struct RunData {
   size_t fe_window = 0;
   std::shared_ptr<const FeLine> fe_window_line;
   std::shared_ptr<const FeDynamics> fe_window_dynamics;
-  /// FE: the threads that share each step (FeData::team), when the method's constants use more
-  /// than one (FeDynamics::threads).
+  /// FE: the threads that share each step (FeData::team), when RunModel::threads asks for more
+  /// than one.
   std::shared_ptr<TaskTeam> team;
   RunScratch scratch;        ///< the loop's work space
   RunStatistics statistics;  ///< counters
