@@ -100,16 +100,23 @@ void BM_FeCaseStep(benchmark::State& state) {
   const RunModel model = prepare_run(line, c.pantographs, c.run);
   RunData data = make_run_data(model);
   long steps = 0;
+  long team_steps = 0;  // of the runs done
   for (auto _ : state) {
     if (run_done(model, data)) {
       state.PauseTiming();
+      team_steps += data.statistics.team_steps;
       data = make_run_data(model);
       state.ResumeTiming();
     }
     step(model, data);
     ++steps;
   }
+  team_steps += data.statistics.team_steps;
   state.counters["dofs"] = line.fe()->model.num_dofs;
+  // With two threads: the share of the steps the run chose to make with both (TeamChoice).
+  if (threads > 1) {
+    state.counters["team_share"] = static_cast<double>(team_steps) / static_cast<double>(steps);
+  }
   state.counters["real_time_x"] =
       benchmark::Counter(static_cast<double>(steps) * c.run.time_step, benchmark::Counter::kIsRate);
   state.SetLabel(fmt::format("{}, {}, {} thread{}",

@@ -1,6 +1,8 @@
 // TaskTeam (task_team.hpp).
 #include "pantosim/task_team.hpp"
 
+#include <algorithm>
+
 #if defined(__linux__)
 #include <pthread.h>
 #include <sched.h>
@@ -113,6 +115,61 @@ void TaskTeam::run(void (*task)(void*, int), void* context) {
     } else {
       std::this_thread::yield();
     }
+  }
+}
+
+int TaskTeam::available_cpus() {
+#if defined(__linux__)
+  // While this thread's teams bind it to one CPU, the set it had before.
+  if (t_bound) return std::max(1, CPU_COUNT(&t_saved));
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (pthread_getaffinity_np(pthread_self(), sizeof(set), &set) == 0)
+    return std::max(1, CPU_COUNT(&set));
+#endif
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+bool TeamChoice::use_team() const {
+  switch (mode_) {
+    case Mode::always:
+      return true;
+    case Mode::never:
+      return false;
+    case Mode::alternate:
+      return count_ % 2 == 0;
+    case Mode::adaptive:
+      break;
+  }
+  if (phase_ == Phase::between) return use_;
+  return phase_ == Phase::with_team;
+}
+
+void TeamChoice::record(double seconds) {
+  if (mode_ != Mode::adaptive) {
+    ++count_;
+    return;
+  }
+  if (phase_ == Phase::between) {
+    if (++count_ >= kBetween) {
+      phase_ = Phase::with_team;
+      count_ = 0;
+    }
+    return;
+  }
+  if (count_ >= kSettle) samples_[count_ - kSettle] = seconds;
+  if (++count_ < kSettle + kTimed) return;
+  // The median: a step that moved the window or iterated on its droppers does not decide.
+  std::nth_element(samples_, samples_ + kTimed / 2, samples_ + kTimed);
+  const double median = samples_[kTimed / 2];
+  count_ = 0;
+  if (phase_ == Phase::with_team) {
+    team_time_ = median;
+    phase_ = Phase::alone;
+  } else {
+    alone_time_ = median;
+    use_ = team_time_ < alone_time_;
+    phase_ = Phase::between;
   }
 }
 

@@ -6,6 +6,7 @@
 /// blocking), not by a condition variable whose wake-up would cost as much as the work.
 
 #include <atomic>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -27,6 +28,9 @@ class TaskTeam {
   TaskTeam& operator=(const TaskTeam&) = delete;
 
   int size() const { return static_cast<int>(helpers_.size()) + 1; }
+  /// The CPUs the calling thread may run on (on Linux its affinity set, the one it had before
+  /// its teams bound it; elsewhere the hardware's threads; at least 1).
+  static int available_cpus();
 
   /// One step of a spin-wait (the processor's pause hint), for members that wait for each other
   /// inside a task.
@@ -63,6 +67,53 @@ class TaskTeam {
   pthread_t owner_{};     ///< the thread that made the team (bound to a CPU while it lives)
   bool counted_ = false;  ///< counted in that thread's teams
 #endif
+};
+
+/// Whether the coming step of a run uses its TaskTeam. A team's share of a step pays only while
+/// the other CPU is free and cache lines move fast between the two CPUs; on a shared machine
+/// (a virtual machine's vCPUs) that changes within seconds, and the same two-thread step was
+/// measured at 0.6 and at 1.4 times the one-thread step (bench/README.md). The results are the
+/// same bit for bit either way (the solver's groups of lanes are solved alike on one thread), so
+/// in the adaptive mode the run times a stretch of steps each way now and then and takes the
+/// faster way for the steps in between. Driven by one thread: use_team() before a step,
+/// record() after it with the step's wall time when timed() said it is wanted.
+class TeamChoice {
+ public:
+  enum class Mode {
+    adaptive,   ///< measure both ways now and then and use the faster
+    always,     ///< every step with the team
+    never,      ///< every step on the calling thread
+    alternate,  ///< with and without by turns (tests: a switch at every step)
+  };
+  /// Steps of a measured stretch that are not timed (the caches and the helper settle), steps
+  /// timed, and steps between two measurements.
+  static constexpr int kSettle = 4;
+  static constexpr int kTimed = 16;
+  static constexpr long kBetween = 1024;
+
+  explicit TeamChoice(Mode mode = Mode::adaptive) : mode_(mode) {}
+  Mode mode() const { return mode_; }
+  /// Whether the coming step uses the team.
+  bool use_team() const;
+  /// Whether record() wants the coming step's wall time.
+  bool timed() const {
+    return mode_ == Mode::adaptive && phase_ != Phase::between && count_ >= kSettle;
+  }
+  /// After each step: its wall time in seconds (read only when timed() was true before it).
+  void record(double seconds);
+  /// The medians of the last measurement, in seconds per step (NaN before the first).
+  double team_time() const { return team_time_; }
+  double alone_time() const { return alone_time_; }
+
+ private:
+  enum class Phase { with_team, alone, between };
+  Mode mode_;
+  Phase phase_ = Phase::with_team;
+  long count_ = 0;  ///< steps done in this phase
+  bool use_ = true;
+  double samples_[kTimed] = {};
+  double team_time_ = std::numeric_limits<double>::quiet_NaN();
+  double alone_time_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace pantosim

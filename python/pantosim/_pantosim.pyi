@@ -915,6 +915,7 @@ class RunStatistics:
     contact_jacobians: int
     window_moves: int
     unconverged_steps: int
+    team_steps: int
     max_slack: int
 
 class RunModel:

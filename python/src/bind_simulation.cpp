@@ -437,6 +437,8 @@ void bind_simulation(py::module_& m) {
       .def_readonly("contact_jacobians", &RunStatistics::contact_jacobians)
       .def_readonly("window_moves", &RunStatistics::window_moves)
       .def_readonly("unconverged_steps", &RunStatistics::unconverged_steps)
+      .def_readonly("team_steps", &RunStatistics::team_steps,
+                    "FE with run.threads > 1: steps shared with the second thread")
       .def_readonly("max_slack", &RunStatistics::max_slack);
 
   py::class_<RunModel>(m, "RunModel",

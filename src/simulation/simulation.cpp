@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -961,9 +962,10 @@ RunData make_run_data(const RunModel& m) {
   } else {
     const FeDynamics& fe = std::get<FeDynamics>(m.dynamics);
     d.line = fe.make_data(C, m.contacts.slot);
-    if (m.threads > 1) {
+    if (m.threads > 1 && TaskTeam::available_cpus() >= 2) {
       // The team serves every window of a moving window; a window too small to be split leaves
-      // it idle (its constants then use one thread).
+      // it idle (its constants then use one thread). With one CPU to run on, no team: two
+      // threads that wait for each other there would take turns by time slices.
       d.team = std::make_shared<TaskTeam>(std::min(m.threads, 2));
       std::get<FeData>(d.line).team = d.team.get();
     }
@@ -991,7 +993,22 @@ void step(const RunModel& m, RunData& d) {
         d.step_index >= m.fe_windows[d.fe_window + 1].first_step) {
       move_window(m, d);
     }
+    if (d.team == nullptr) {
+      step_implicit(m, fe_dynamics_now(m, d), d);
+      return;
+    }
+    // With a team: with it or without, as d.team_choice says (the same results either way).
+    const bool with_team = d.team_choice.use_team();
+    FeData& data = std::get<FeData>(d.line);
+    data.team = with_team ? d.team.get() : nullptr;
+    const bool timed = d.team_choice.timed();
+    const auto start =
+        timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     step_implicit(m, fe_dynamics_now(m, d), d);
+    d.team_choice.record(
+        timed ? std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+              : 0.0);
+    if (with_team && data.solver.full_factor().groups() > 1) ++d.statistics.team_steps;
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <random>
 #include <string>
 #include <thread>
@@ -25,9 +26,14 @@ namespace pantosim {
 namespace {
 
 TEST(FeThreads, TeamRunsEveryMemberOnceMemberZeroOnTheCaller) {
+  const int cpus = TaskTeam::available_cpus();
+  ASSERT_GE(cpus, 1);
   for (int size : {1, 2, 3}) {
     TaskTeam team(size);
     ASSERT_EQ(team.size(), size);
+    // The set the caller had, not the one CPU the team may have bound it to (a run made while
+    // another run's team lives must see the same CPUs).
+    EXPECT_EQ(TaskTeam::available_cpus(), cpus) << size;
     const std::thread::id caller = std::this_thread::get_id();
     std::vector<long> counts(static_cast<size_t>(size), 0);
     std::atomic<int> on_caller{0};
@@ -109,17 +115,39 @@ TEST(FeThreads, TwoGroupsSolveAndMultiplyExactlyAsOne) {
   }
 }
 
-// A case file as written, shortened, with run.threads set.
-SimulationResult run_with_threads(const std::string& file, std::vector<Override> set, int threads) {
+// A case file as written, shortened, with run.threads set and the team used as `mode` says.
+SimulationResult run_with_threads(const std::string& file, std::vector<Override> set, int threads,
+                                  TeamChoice::Mode mode = TeamChoice::Mode::adaptive) {
   set.push_back({"run.threads", std::to_string(threads)});
   const Case c = read_case(test::kCases + file, set);
   const CatenaryLine line = build_line(c.catenary);
-  return simulate(line, c.pantographs, c.run);
+  const RunModel model = prepare_run(line, c.pantographs, c.run);
+  RunData d = make_run_data(model);
+  // No team where the process has one CPU to run on (the results are the same).
+  const bool team = threads > 1 && TaskTeam::available_cpus() >= 2;
+  EXPECT_EQ(d.team != nullptr, team) << file;
+  d.team_choice = TeamChoice(mode);
+  while (!run_done(model, d)) step(model, d);
+  const long steps = d.statistics.steps;
+  const long shared = d.statistics.team_steps;
+  if (!team || mode == TeamChoice::Mode::never) {
+    EXPECT_EQ(shared, 0) << file;
+  }
+  // Every step of a line split in two groups of lanes (the moving window's windows are).
+  if (team && mode == TeamChoice::Mode::always) {
+    EXPECT_EQ(shared, steps) << file;
+  }
+  if (team && mode == TeamChoice::Mode::alternate) {
+    EXPECT_GE(shared, steps / 2) << file;
+    EXPECT_LE(shared, (steps + 1) / 2) << file;
+  }
+  return std::move(d.result);
 }
 
-void expect_same_runs(const std::string& file, const std::vector<Override>& set) {
+void expect_same_runs(const std::string& file, const std::vector<Override>& set,
+                      TeamChoice::Mode mode) {
   const SimulationResult one = run_with_threads(file, set, 1);
-  const SimulationResult two = run_with_threads(file, set, 2);
+  const SimulationResult two = run_with_threads(file, set, 2, mode);
   ASSERT_EQ(one.pantographs.size(), two.pantographs.size()) << file;
   for (size_t p = 0; p < one.pantographs.size(); ++p) {
     const PantographHistory& h1 = one.pantographs[p];
@@ -140,20 +168,88 @@ void expect_same_runs(const std::string& file, const std::vector<Override>& set)
 
 TEST(FeThreads, RunsGiveTheSameResultsBitForBitOnOneThreadOrTwo) {
   // The 2015 benchmark over its first spans (lumped and consistent mass), and the 2 km line
-  // with its moving window far enough for two moves.
+  // with its moving window far enough for two moves; two threads at every step, by turns (a
+  // switch at every step, window moves included) and as the run chooses.
+  using Mode = TeamChoice::Mode;
   const Override x_min{"run.window.x_min_m", "20"};
-  expect_same_runs("standards/benchmark-2015-320.toml", {{"run.end_m", "150"},
-                                                         x_min,
-                                                         {"run.window.x_max_m", "150"},
-                                                         {"run.snapshot_interval_s", "0.2"}});
+  for (Mode mode : {Mode::always, Mode::alternate, Mode::adaptive}) {
+    SCOPED_TRACE(static_cast<int>(mode));
+    expect_same_runs("standards/benchmark-2015-320.toml",
+                     {{"run.end_m", "150"},
+                      x_min,
+                      {"run.window.x_max_m", "150"},
+                      {"run.snapshot_interval_s", "0.2"}},
+                     mode);
+  }
   expect_same_runs("standards/benchmark-2015-320.toml",
                    {{"run.end_m", "120"},
                     x_min,
                     {"run.window.x_max_m", "120"},
-                    {"catenary.fe.mass_matrix", "\"consistent\""}});
-  expect_same_runs(
-      "examples/long-line-2km.toml",
-      {{"run.end_m", "480"}, {"run.window.x_min_m", "300"}, {"run.window.x_max_m", "480"}});
+                    {"catenary.fe.mass_matrix", "\"consistent\""}},
+                   Mode::always);
+  for (Mode mode : {Mode::always, Mode::alternate}) {
+    SCOPED_TRACE(static_cast<int>(mode));
+    expect_same_runs(
+        "examples/long-line-2km.toml",
+        {{"run.end_m", "480"}, {"run.window.x_min_m", "300"}, {"run.window.x_max_m", "480"}}, mode);
+  }
+}
+
+// TeamChoice fed with made-up step times: each measurement takes kSettle untimed and kTimed
+// timed steps with the team, then the same alone; the faster way holds for kBetween steps.
+TEST(FeThreads, TeamChoiceTakesTheFasterWayAndMeasuresAgain) {
+  TeamChoice choice;
+  long step = 0;
+  std::vector<bool> used;
+  // Steps take `team` s with the team and `alone` s without; one timed step in each
+  // measurement takes 100 times longer (a window move).
+  const auto advance = [&](long steps, double team, double alone) {
+    for (long k = 0; k < steps; ++k, ++step) {
+      const bool with = choice.use_team();
+      used.push_back(with);
+      const double t = (with ? team : alone) * (step % 997 == 10 ? 100.0 : 1.0);
+      choice.record(choice.timed() ? t : -1.0);
+    }
+  };
+  constexpr long kMeasure = TeamChoice::kSettle + TeamChoice::kTimed;
+  constexpr long kCycle = 2 * kMeasure + TeamChoice::kBetween;
+  EXPECT_TRUE(std::isnan(choice.team_time()));
+  advance(kMeasure, 20e-6, 27e-6);
+  EXPECT_TRUE(std::isnan(choice.alone_time()));
+  advance(kMeasure, 20e-6, 27e-6);
+  EXPECT_EQ(choice.team_time(), 20e-6);  // the median, not the long step
+  EXPECT_EQ(choice.alone_time(), 27e-6);
+  for (long k = 0; k < kMeasure; ++k) {
+    EXPECT_TRUE(used[static_cast<size_t>(k)]) << k;
+  }
+  for (long k = kMeasure; k < 2 * kMeasure; ++k) {
+    EXPECT_FALSE(used[static_cast<size_t>(k)]) << k;
+  }
+  advance(TeamChoice::kBetween, 20e-6, 27e-6);
+  for (long k = 2 * kMeasure; k < kCycle; ++k) {
+    EXPECT_TRUE(used[static_cast<size_t>(k)]) << k;
+  }
+  // The team gets slow: the next measurement sees it, and the steps after go alone.
+  advance(2 * kMeasure + TeamChoice::kBetween, 38e-6, 27e-6);
+  EXPECT_EQ(choice.team_time(), 38e-6);
+  for (long k = 2 * kMeasure; k < kCycle; ++k) {
+    EXPECT_FALSE(used[static_cast<size_t>(kCycle + k)]) << k;
+  }
+  EXPECT_TRUE(choice.use_team());  // the next measurement starts with the team
+  // The fixed modes.
+  for (TeamChoice::Mode mode : {TeamChoice::Mode::always, TeamChoice::Mode::never}) {
+    TeamChoice fixed(mode);
+    for (int k = 0; k < 3000; ++k) {
+      EXPECT_EQ(fixed.use_team(), mode == TeamChoice::Mode::always);
+      EXPECT_FALSE(fixed.timed());
+      fixed.record(1.0);
+    }
+  }
+  TeamChoice turns(TeamChoice::Mode::alternate);
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_EQ(turns.use_team(), k % 2 == 0);
+    turns.record(1.0);
+  }
 }
 
 TEST(FeThreads, SteppingOnTwoThreadsAllocatesNothing) {
@@ -166,7 +262,8 @@ TEST(FeThreads, SteppingOnTwoThreadsAllocatesNothing) {
   const RunModel model = prepare_run(line, c.pantographs, c.run);
   ASSERT_EQ(std::get<FeDynamics>(model.dynamics).solver.full_factor().groups(), 2);
   RunData d = make_run_data(model);
-  ASSERT_NE(d.team, nullptr);
+  ASSERT_EQ(d.team != nullptr, TaskTeam::available_cpus() >= 2);
+  d.team_choice = TeamChoice(TeamChoice::Mode::alternate);
   test::allocations::start();
   while (!run_done(model, d)) step(model, d);
   test::allocations::stop();

@@ -33,6 +33,7 @@
 #include "pantosim/simulation/modal_dynamics.hpp"
 #include "pantosim/simulation/run_config.hpp"
 #include "pantosim/simulation/run_plan.hpp"
+#include "pantosim/task_team.hpp"
 
 namespace pantosim {
 
@@ -70,6 +71,7 @@ struct RunStatistics {
   long contact_jacobians = 0;   ///< contact Jacobians made (the iterations in between reuse one)
   long window_moves = 0;        ///< FE moving window: moves to the next window
   long unconverged_steps = 0;   ///< steps that hit run.integrator.max_iterations
+  long team_steps = 0;          ///< FE, run.threads > 1: steps shared with the team (TeamChoice)
   int max_slack = 0;            ///< most droppers slack at once
 };
 
@@ -206,6 +208,8 @@ struct RunData {
   /// FE: the threads that share each step (FeData::team), when RunModel::threads asks for more
   /// than one.
   std::shared_ptr<TaskTeam> team;
+  /// FE with a team: whether each step uses it (adaptive unless a test sets another mode).
+  TeamChoice team_choice;
   RunScratch scratch;        ///< the loop's work space
   RunStatistics statistics;  ///< counters
   SimulationResult result;   ///< filled as the run goes
