@@ -159,7 +159,8 @@ void TeamChoice::record(double seconds) {
   }
   if (count_ >= kSettle) samples_[count_ - kSettle] = seconds;
   if (++count_ < kSettle + kTimed) return;
-  // The median: a step that moved the window or iterated on its droppers does not decide.
+  // The median: a step that iterated on its droppers, or the first after a window move, does
+  // not decide.
   std::nth_element(samples_, samples_ + kTimed / 2, samples_ + kTimed);
   const double median = samples_[kTimed / 2];
   count_ = 0;

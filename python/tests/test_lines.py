@@ -5,6 +5,7 @@ the spread of a Monte Carlo sweep over seeds."""
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 from pathlib import Path
 
@@ -129,8 +130,11 @@ def test_two_threads_give_the_same_run_bit_for_bit(cases_dir: Path) -> None:
     two = pantosim.run_case(case)
     assert one.run_statistics.team_steps == 0
     # The run chooses per stretch of steps whether the second thread pays; it measures the first
-    # 20 steps with it, whatever it finds.
-    assert 20 <= two.run_statistics.team_steps <= two.run_statistics.steps
+    # 20 steps with it, whatever it finds (with two CPUs to run on; with one it makes no team).
+    if len(os.sched_getaffinity(0)) >= 2:
+        assert 20 <= two.run_statistics.team_steps <= two.run_statistics.steps
+    else:
+        assert two.run_statistics.team_steps == 0
     for h1, h2 in zip(one.simulation.pantographs, two.simulation.pantographs):
         assert np.array_equal(np.asarray(h1.contact_force), np.asarray(h2.contact_force))
         assert np.array_equal(np.asarray(h1.wire_height), np.asarray(h2.wire_height))
