@@ -69,14 +69,13 @@ class TaskTeam {
 #endif
 };
 
-/// Whether the coming step of a run uses its TaskTeam. A team's share of a step pays only while
-/// the other CPU is free and cache lines move fast between the two CPUs; on a shared machine
-/// (a virtual machine's vCPUs) that changes within seconds, and the same two-thread step was
-/// measured at 0.6 and at 1.4 times the one-thread step (bench/README.md). The results are the
-/// same bit for bit either way (the solver's groups of lanes are solved alike on one thread), so
-/// in the adaptive mode the run times a stretch of steps each way now and then and takes the
-/// faster way for the steps in between. Driven by one thread: use_team() before a step,
-/// record() after it with the step's wall time when timed() said it is wanted.
+/// Whether the coming step of a run uses its TaskTeam. Whether a team pays depends on the state
+/// of the machine; on a virtual machine that changes within seconds, and the same two-thread
+/// step was measured at 0.6 and at 1.4 times the one-thread step (bench/README.md). The
+/// results are the same bit for bit either way (the solver's groups of lanes are solved alike
+/// on one thread), so in the adaptive mode the run times a stretch of steps each way now and
+/// then and takes the faster way for the steps in between. Driven by one thread: use_team()
+/// before a step, record() after it with the step's wall time when timed() said it is wanted.
 class TeamChoice {
  public:
   enum class Mode {
