@@ -1,7 +1,8 @@
 // Body of the SIMD kernels (see kernels.hpp). Included by kernels_<isa>.cpp with
 // PANTOSIM_SIMD_NAMESPACE, PANTOSIM_SIMD_NAME, PANTOSIM_SIMD_LANES and PANTOSIM_SIMD_HALF (the
-// half-lane variant's Kernels address, or nullptr) defined, twice: the half variant first; the compiler
-// vectorises the loops over lanes for the instruction set of that file. No header included.
+// half-lane variant's Kernels address, or nullptr) defined, twice: the half variant first. The
+// compiler vectorises the loops over lanes for the instruction set of that file. No header
+// included.
 
 namespace pantosim::simd::PANTOSIM_SIMD_NAMESPACE {
 namespace {

@@ -689,7 +689,6 @@ FeData FeDynamics::carry_over(const FeDynamics& from, FeData& old) const {
     if (k_old < old_origin.size() && old_origin[k_old] == origin[k]) d.slack[k] = old.slack[k_old];
   }
   d.trial_slack = d.slack;
-  d.team = old.team;
   d.factored_slack.clear();  // the next begin_passes() updates the solver for these states
   d.state_stored = true;
   d.predicted = false;  // the next predict() makes the products exact

@@ -967,7 +967,6 @@ RunData make_run_data(const RunModel& m) {
       // it idle (its constants then use one thread). With one CPU to run on, no team: two
       // threads that wait for each other there would take turns by time slices.
       d.team = std::make_shared<TaskTeam>(std::min(m.threads, 2));
-      std::get<FeData>(d.line).team = d.team.get();
     }
     const int unknowns = m.pantograph_state_size + C;
     s.rate = s.rate_trial = Eigen::VectorXd::Zero(m.pantograph_state_size);
@@ -997,7 +996,8 @@ void step(const RunModel& m, RunData& d) {
       step_implicit(m, fe_dynamics_now(m, d), d);
       return;
     }
-    // With a team: with it or without, as d.team_choice says (the same results either way).
+    // With a team: with it or without, as d.team_choice says (the same results either way). The
+    // FE data is given the team here, step by step, and nowhere else.
     const bool with_team = d.team_choice.use_team();
     FeData& data = std::get<FeData>(d.line);
     data.team = with_team ? d.team.get() : nullptr;

@@ -74,9 +74,9 @@ struct FeData {
   BandedUpdatedSolver solver;  ///< the run's factor of S0, updated for `factored_slack`
   std::vector<int> slot;  ///< per contact point: its contact wire, FeModel::contact_wires[slot]
   std::vector<FeContactPoint> contact;  ///< per contact point, at the current time
-  /// The threads that share the step's full solve and vector pass, one per group of the
-  /// solver's lanes (docs/fe-model.md, "Threads"; not owned: the run's, kept alive while the
-  /// data is stepped), or nullptr: one thread.
+  /// The threads that share the coming step's full solve and vector pass, one per group of the
+  /// solver's lanes, or nullptr: one thread (docs/fe-model.md, "Threads"). Not owned: step()
+  /// sets it before each step to RunData::team or nullptr, as RunData::team_choice says.
   TaskTeam* team = nullptr;
 
   // ---- scratch of one step ----
