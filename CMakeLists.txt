@@ -42,6 +42,16 @@ if(PANTOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Under the sanitizers, the code the tests spend little of their time in (the tests themselves,
+# the command line, the Python bindings, case reading, reports and studies) is compiled at -O1
+# rather than the preset's -O2: GCC instruments it in about two thirds of the time, and the
+# checks are the same. The physics (catenary, pantograph, simulation, kernels, statistics)
+# keeps -O2, since the suite's time is its runs. Used with target_compile_options() and the
+# library's source properties (src/CMakeLists.txt).
+set(PANTOSIM_COLD_CODE_OPTIONS "")
+if(PANTOSIM_SANITIZE)
+  set(PANTOSIM_COLD_CODE_OPTIONS -O1)
+endif()
 
 add_subdirectory(src)
 if(PANTOSIM_BUILD_APPS)

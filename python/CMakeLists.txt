@@ -42,10 +42,15 @@ pybind11_add_module(_pantosim MODULE
   src/module.cpp
   src/spec_binding.cpp
   src/bind_specs.cpp
+  src/bind_specs_line.cpp
+  src/bind_specs_lists.cpp
+  src/bind_specs_catenary.cpp
+  src/bind_specs_pantograph.cpp
   src/bind_catenary.cpp
   src/bind_simulation.cpp
   src/bind_study.cpp)
 target_link_libraries(_pantosim PRIVATE pantosim pantosim_warnings)
+target_compile_options(_pantosim PRIVATE ${PANTOSIM_COLD_CODE_OPTIONS})
 set_target_properties(_pantosim PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PANTOSIM_PYTHON_PACKAGE_DIR})
 
@@ -159,8 +164,10 @@ if(PANTOSIM_BUILD_TESTS)
     else()
       set(python_timeout 300)
     endif()
+    # COST: the longest test of the suite under the sanitizers (about 180 s), started first
+    # (tests/CMakeLists.txt, PANTOSIM_TEST_COSTS).
     set_tests_properties(python_tests PROPERTIES ENVIRONMENT "${test_env}"
-                         TIMEOUT ${python_timeout} LABELS python)
+                         TIMEOUT ${python_timeout} LABELS python COST 180)
     if(NOT PANTOSIM_SANITIZE)
       set_tests_properties(python_browser_tests PROPERTIES ENVIRONMENT "${test_env}" TIMEOUT 300
                            LABELS "python;browser")

@@ -1,5 +1,12 @@
 file(GLOB_RECURSE PANTOSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pantosim ${PANTOSIM_SOURCES})
+# Case reading, reports and studies: cold code under the sanitizers (CMakeLists.txt).
+if(PANTOSIM_COLD_CODE_OPTIONS)
+  file(GLOB PANTOSIM_COLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/case/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
+  set_source_files_properties(${PANTOSIM_COLD_SOURCES}
+    PROPERTIES COMPILE_OPTIONS "${PANTOSIM_COLD_CODE_OPTIONS}")
+endif()
 
 # The FE and modal steps' hot loops (simd/) are compiled once per x86-64 instruction-set level
 # and chosen at run time (docs/fe-model.md, "Speed"); elsewhere only the baseline variant is

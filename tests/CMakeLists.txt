@@ -10,6 +10,7 @@ target_link_libraries(pantosim_tests PRIVATE pantosim fmt::fmt nlohmann_json::nl
                       tomlplusplus::tomlplusplus PkgConfig::MATIO PkgConfig::HDF5
                       GTest::gtest_main pantosim_warnings)
 target_include_directories(pantosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(pantosim_tests PRIVATE ${PANTOSIM_COLD_CODE_OPTIONS})
 target_compile_definitions(pantosim_tests PRIVATE
   PANTOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Compiled in batches of files (CMake's unity build): gtest, Eigen and the library headers are
@@ -33,10 +34,11 @@ else()
 endif()
 add_test(NAME fe_tests_baseline_kernels
          COMMAND pantosim_tests --gtest_filter=${baseline_kernel_tests})
-set_tests_properties(fe_tests_baseline_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=baseline TIMEOUT 900)
+set_tests_properties(fe_tests_baseline_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=baseline TIMEOUT 900
+                     COST 107)
 # The modal kernels with AVX2 too where the default is AVX-512 (a no-op repeat elsewhere).
 add_test(NAME modal_tests_avx2_kernels COMMAND pantosim_tests --gtest_filter=${modal_kernel_tests})
-set_tests_properties(modal_tests_avx2_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=avx2)
+set_tests_properties(modal_tests_avx2_kernels PROPERTIES ENVIRONMENT PANTOSIM_SIMD=avx2 COST 18)
 
 # Command-line tests: run the built pantosim binary end to end.
 if(PANTOSIM_BUILD_APPS)
@@ -51,7 +53,32 @@ if(PANTOSIM_BUILD_APPS)
       PANTOSIM_VERSION_STRING="${PROJECT_VERSION}")
     add_dependencies(pantosim_cli_tests pantosim_cli)
     target_include_directories(pantosim_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(pantosim_cli_tests PRIVATE ${PANTOSIM_COLD_CODE_OPTIONS})
     set_target_properties(pantosim_cli_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PANTOSIM_TEST_BATCH})
     gtest_discover_tests(pantosim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endif()
+
+# The longest tests first: `ctest -j` starts tests in descending COST (before it has timings of
+# its own, as on a fresh build), so that none of them is left running alone at the end. Seconds
+# under the sanitizers (asan preset, 2 cores), where the order matters most; a name that no
+# longer exists is ignored. The add_test() ones above and python_tests have theirs beside them.
+set(PANTOSIM_TEST_COSTS
+  Cli.ModesOfAnFeLineUpToAFrequency 75
+  FeThreads.RunsGiveTheSameResultsBitForBitOnOneThreadOrTwo 66
+  MovingWindow.ARunMatchesTheWholeLineWithinOnePercentOfSigma 61
+  StandardsRegression.KeyStatisticsAsRecorded 47
+  StandardsRegression.MeanForceIsTheStaticForce 46
+  LineOverlap.SectionsRiseToTheirAnchorsAndThePantographTouchesBoth 46
+  ModelFuzz.RandomValidLookingModelsRunCleanly 21
+  CliWarnings.TheLongLineExampleStatesItsChosenMAndWarnsWithItsEstimatedError 20
+  StandardsRegression.TrailingPantographDoesNotReachTheLeadingOne 19)
+set(cost_script "")
+while(PANTOSIM_TEST_COSTS)
+  list(POP_FRONT PANTOSIM_TEST_COSTS name cost)
+  string(APPEND cost_script "set_tests_properties(${name} PROPERTIES COST ${cost})\n")
+endwhile()
+# After the gtest_discover_tests() include files, which define the tests when ctest runs.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_costs.cmake "${cost_script}")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_BINARY_DIR}/test_costs.cmake)

@@ -4,6 +4,7 @@ set_target_properties(pantosim_cli PROPERTIES OUTPUT_NAME pantosim
                       RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(pantosim_cli PRIVATE pantosim CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json pantosim_warnings)
+target_compile_options(pantosim_cli PRIVATE ${PANTOSIM_COLD_CODE_OPTIONS})
 # `pantosim plot`, `run --plot` and `study` (study.cpp) run `<python> -m pantosim.<module>` with
 # the pantosim Python package on PYTHONPATH. No build-tree or source-tree path is compiled in:
 # the package and the shipped cases are found relative to the executable, by the layout of

@@ -1,5 +1,8 @@
 /// \file
-/// The spec structs (case-file tables), Case and the case reader.
+/// The spec structs (case-file tables), Case and the case reader. The spec structs of the line,
+/// the catenary and the pantographs are bound in bind_specs_*.cpp, files of their own so that
+/// the build compiles them on several cores (in one file they were the module's longest compile,
+/// about 7 min under the sanitizers).
 
 #include "spec_binding.hpp"
 
@@ -102,181 +105,10 @@ std::vector<Override> to_overrides(py::handle overrides) {
 // ---- the bindings ---------------------------------------------------------------------------
 
 void bind_specs(py::module_& m) {
-  // Catenary.
-  bind_spec<Placement>(
-      m, "Placement",
-      "Where a family of point elements (supports, droppers, point masses) sits "
-      "along the line; exactly one of the four ways is used.",
-      PANTOSIM_MEMBER(Placement, span_boundaries), PANTOSIM_MEMBER(Placement, per_span),
-      PANTOSIM_MEMBER(Placement, span_offsets), PANTOSIM_MEMBER(Placement, positions));
-  bind_spec<WireSpec>(
-      m, "WireSpec",
-      "One wire, pinned at x = 0 and x = L, constant tension, uniform density "
-      "(thesis A.2).",
-      PANTOSIM_MEMBER(WireSpec, name), PANTOSIM_MEMBER(WireSpec, tension),
-      PANTOSIM_MEMBER(WireSpec, linear_density), PANTOSIM_MEMBER(WireSpec, bending_stiffness),
-      PANTOSIM_MEMBER(WireSpec, start), PANTOSIM_MEMBER(WireSpec, end),
-      PANTOSIM_MEMBER(WireSpec, height), PANTOSIM_MEMBER(WireSpec, contact),
-      PANTOSIM_MEMBER(WireSpec, profile_positions), PANTOSIM_MEMBER(WireSpec, profile_heights),
-      PANTOSIM_MEMBER(WireSpec, start_condition), PANTOSIM_MEMBER(WireSpec, end_condition),
-      PANTOSIM_MEMBER(WireSpec, start_attached_to), PANTOSIM_MEMBER(WireSpec, end_attached_to));
-  bind_spec<SupportSpec>(m, "SupportSpec",
-                         "Springs from a wire to ground (towers, registration arms): thesis "
-                         "S_j, eq. A.42. Default placement: the interior span boundaries.",
-                         PANTOSIM_MEMBER(SupportSpec, wire),
-                         PANTOSIM_MEMBER(SupportSpec, stiffness),
-                         PANTOSIM_MEMBER(SupportSpec, placement));
-  bind_spec<DropperSpec>(
-      m, "DropperSpec", "Springs between two wires (droppers): thesis K_j, eq. A.40.",
-      PANTOSIM_MEMBER(DropperSpec, upper_wire), PANTOSIM_MEMBER(DropperSpec, lower_wire),
-      PANTOSIM_MEMBER(DropperSpec, stiffness), PANTOSIM_MEMBER(DropperSpec, placement),
-      PANTOSIM_MEMBER(DropperSpec, slack), PANTOSIM_MEMBER(DropperSpec, compression_stiffness),
-      PANTOSIM_MEMBER(DropperSpec, axial_stiffness), PANTOSIM_MEMBER(DropperSpec, linear_density));
-  bind_spec<PointMassSpec>(m, "PointMassSpec", "Point masses on a wire (clamps, steady arms).",
-                           PANTOSIM_MEMBER(PointMassSpec, wire),
-                           PANTOSIM_MEMBER(PointMassSpec, mass),
-                           PANTOSIM_MEMBER(PointMassSpec, placement));
-  bind_spec<SteadyArmSpec>(
-      m, "SteadyArmSpec",
-      "Steady arms holding a contact wire at the supports (FE): a hinged arm (stiffness from "
-      "its geometry and pull-off force) or a vertical spring.",
-      PANTOSIM_MEMBER(SteadyArmSpec, wire), PANTOSIM_MEMBER(SteadyArmSpec, placement),
-      PANTOSIM_MEMBER(SteadyArmSpec, model), PANTOSIM_MEMBER(SteadyArmSpec, registration),
-      PANTOSIM_MEMBER(SteadyArmSpec, length), PANTOSIM_MEMBER(SteadyArmSpec, mass),
-      PANTOSIM_MEMBER(SteadyArmSpec, inertia), PANTOSIM_MEMBER(SteadyArmSpec, pull_off),
-      PANTOSIM_MEMBER(SteadyArmSpec, stiffness));
-  bind_spec<StaggerSpec>(m, "StaggerSpec",
-                         "Lateral position of a wire (zig-zag) at its registrations, linear "
-                         "between.",
-                         PANTOSIM_MEMBER(StaggerSpec, wire), PANTOSIM_MEMBER(StaggerSpec, offsets),
-                         PANTOSIM_MEMBER(StaggerSpec, positions));
-  bind_spec<IrregularitySpec>(
-      m, "IrregularitySpec",
-      "A deviation of a wire's surface height: a measured profile and/or a seeded random one "
-      "with an RMS over a wavelength band.",
-      PANTOSIM_MEMBER(IrregularitySpec, wire), PANTOSIM_MEMBER(IrregularitySpec, positions),
-      PANTOSIM_MEMBER(IrregularitySpec, offsets), PANTOSIM_MEMBER(IrregularitySpec, rms),
-      PANTOSIM_MEMBER(IrregularitySpec, min_wavelength),
-      PANTOSIM_MEMBER(IrregularitySpec, max_wavelength), PANTOSIM_MEMBER(IrregularitySpec, seed));
-  bind_spec<WearSpec>(m, "WearSpec",
-                      "Wear of a wire (FE): the remaining fraction of its cross-section along it.",
-                      PANTOSIM_MEMBER(WearSpec, wire), PANTOSIM_MEMBER(WearSpec, positions),
-                      PANTOSIM_MEMBER(WearSpec, remaining));
-  bind_spec<StitchSpec>(
-      m, "StitchSpec", "Layout helper (FE): a stitch wire around each chosen support.",
-      PANTOSIM_MEMBER(StitchSpec, wire), PANTOSIM_MEMBER(StitchSpec, placement),
-      PANTOSIM_MEMBER(StitchSpec, length), PANTOSIM_MEMBER(StitchSpec, tension),
-      PANTOSIM_MEMBER(StitchSpec, linear_density), PANTOSIM_MEMBER(StitchSpec, bending_stiffness));
-  bind_spec<OverlapSpec>(
-      m, "OverlapSpec", "Layout helper (FE): an overlap of two tension sections.",
-      PANTOSIM_MEMBER(OverlapSpec, first_span), PANTOSIM_MEMBER(OverlapSpec, spans),
-      PANTOSIM_MEMBER(OverlapSpec, rise), PANTOSIM_MEMBER(OverlapSpec, anchor_rise),
-      PANTOSIM_MEMBER(OverlapSpec, anchor_distance));
-  bind_spec<ModalSpec>(
-      m, "ModalSpec",
-      "How the Fourier-Lagrange modal model is discretised and which modes are "
-      "kept.",
-      PANTOSIM_MEMBER(ModalSpec, sine_terms), PANTOSIM_MEMBER(ModalSpec, num_modes),
-      PANTOSIM_MEMBER(ModalSpec, cutoff_frequency), PANTOSIM_MEMBER(ModalSpec, damping_ratio),
-      PANTOSIM_MEMBER(ModalSpec, tolerance), PANTOSIM_MEMBER(ModalSpec, unconverged_on_purpose));
-  bind_spec<FeSpec>(
-      m, "FeSpec",
-      "How the finite-element model is meshed, loaded and damped (method \"fe\", "
-      "docs/fe-model.md); its time integration is RunConfig.integrator.",
-      PANTOSIM_MEMBER(FeSpec, element_length), PANTOSIM_MEMBER(FeSpec, mass_matrix),
-      PANTOSIM_MEMBER(FeSpec, rayleigh_mass), PANTOSIM_MEMBER(FeSpec, rayleigh_stiffness),
-      PANTOSIM_MEMBER(FeSpec, damping_ratio), PANTOSIM_MEMBER(FeSpec, damping_frequencies),
-      PANTOSIM_MEMBER(FeSpec, gravity), PANTOSIM_MEMBER(FeSpec, presag),
-      PANTOSIM_MEMBER(FeSpec, line_ends), PANTOSIM_MEMBER(FeSpec, moving_window_ahead),
-      PANTOSIM_MEMBER(FeSpec, moving_window_behind),
-      PANTOSIM_MEMBER(FeSpec, moving_window_absorbing));
-  bind_spec<SpanSpec>(m, "SpanSpec",
-                      "The spans from x = 0: either count x length, or a list of lengths.",
-                      PANTOSIM_MEMBER(SpanSpec, count), PANTOSIM_MEMBER(SpanSpec, length),
-                      PANTOSIM_MEMBER(SpanSpec, lengths));
-  bind_spec_list<WireSpec>(m, "WireSpecList", "WireSpec");
-  bind_spec_list<SupportSpec>(m, "SupportSpecList", "SupportSpec");
-  bind_spec_list<DropperSpec>(m, "DropperSpecList", "DropperSpec");
-  bind_spec_list<PointMassSpec>(m, "PointMassSpecList", "PointMassSpec");
-  bind_spec_list<SteadyArmSpec>(m, "SteadyArmSpecList", "SteadyArmSpec");
-  bind_spec_list<StaggerSpec>(m, "StaggerSpecList", "StaggerSpec");
-  bind_spec_list<IrregularitySpec>(m, "IrregularitySpecList", "IrregularitySpec");
-  bind_spec_list<WearSpec>(m, "WearSpecList", "WearSpec");
-  bind_spec_list<StitchSpec>(m, "StitchSpecList", "StitchSpec");
-  bind_spec_list<OverlapSpec>(m, "OverlapSpecList", "OverlapSpec");
-  bind_spec<CatenarySpec>(
-      m, "CatenarySpec",
-      "The editable description of an overhead line ([catenary] of a case "
-      "file); build_catenary() checks and compiles it.",
-      PANTOSIM_MEMBER(CatenarySpec, name), PANTOSIM_MEMBER(CatenarySpec, method),
-      PANTOSIM_MEMBER(CatenarySpec, shared_methods), PANTOSIM_MEMBER(CatenarySpec, spans),
-      PANTOSIM_MEMBER(CatenarySpec, wires), PANTOSIM_MEMBER(CatenarySpec, contact_wire),
-      PANTOSIM_MEMBER(CatenarySpec, supports), PANTOSIM_MEMBER(CatenarySpec, droppers),
-      PANTOSIM_MEMBER(CatenarySpec, point_masses), PANTOSIM_MEMBER(CatenarySpec, steady_arms),
-      PANTOSIM_MEMBER(CatenarySpec, stagger), PANTOSIM_MEMBER(CatenarySpec, irregularities),
-      PANTOSIM_MEMBER(CatenarySpec, wear), PANTOSIM_MEMBER(CatenarySpec, stitch_wires),
-      PANTOSIM_MEMBER(CatenarySpec, overlaps), PANTOSIM_MEMBER(CatenarySpec, modal),
-      PANTOSIM_MEMBER(CatenarySpec, fe));
-
-  // Pantographs.
-  bind_spec<PantographStageSpec>(
-      m, "PantographStageSpec",
-      "One mass of the pantograph chain and the link to the stage below (the base for the "
-      "first stage); relative travel is y_this - y_below.",
-      PANTOSIM_MEMBER(PantographStageSpec, name), PANTOSIM_MEMBER(PantographStageSpec, mass),
-      PANTOSIM_MEMBER(PantographStageSpec, stiffness),
-      PANTOSIM_MEMBER(PantographStageSpec, damping),
-      PANTOSIM_MEMBER(PantographStageSpec, one_way_damping),
-      PANTOSIM_MEMBER(PantographStageSpec, stop_min),
-      PANTOSIM_MEMBER(PantographStageSpec, stop_max),
-      PANTOSIM_MEMBER(PantographStageSpec, friction),
-      PANTOSIM_MEMBER(PantographStageSpec, friction_velocity),
-      PANTOSIM_MEMBER(PantographStageSpec, spring_travels),
-      PANTOSIM_MEMBER(PantographStageSpec, spring_forces));
-  bind_spec_list<PantographStageSpec>(m, "PantographStageSpecList", "PantographStageSpec");
-  bind_spec<AerodynamicSpec>(
-      m, "AerodynamicSpec",
-      "The aerodynamic uplift added to the static uplift: none, quadratic "
-      "F0 + c1 v + c2 v^2, or a table of (speed, force).",
-      PANTOSIM_MEMBER(AerodynamicSpec, law), PANTOSIM_MEMBER(AerodynamicSpec, c1),
-      PANTOSIM_MEMBER(AerodynamicSpec, c2), PANTOSIM_MEMBER(AerodynamicSpec, speeds),
-      PANTOSIM_MEMBER(AerodynamicSpec, forces));
-  bind_spec<StripSpec>(m, "StripSpec", "One collector strip on the head.",
-                       PANTOSIM_MEMBER(StripSpec, name), PANTOSIM_MEMBER(StripSpec, offset),
-                       PANTOSIM_MEMBER(StripSpec, contact_stiffness),
-                       PANTOSIM_MEMBER(StripSpec, mass_share));
-  bind_spec_list<StripSpec>(m, "StripSpecList", "StripSpec");
-  bind_spec<HeadSpec>(m, "HeadSpec", "The head's motion: level, or pitching (rigid).",
-                      PANTOSIM_MEMBER(HeadSpec, pitch), PANTOSIM_MEMBER(HeadSpec, pitch_inertia),
-                      PANTOSIM_MEMBER(HeadSpec, pitch_stiffness),
-                      PANTOSIM_MEMBER(HeadSpec, pitch_damping),
-                      PANTOSIM_MEMBER(HeadSpec, working_width));
-  bind_spec<ControlSpec>(
-      m, "ControlSpec", "An actuator and its controller (an active pantograph).",
-      PANTOSIM_MEMBER(ControlSpec, controller), PANTOSIM_MEMBER(ControlSpec, actuator),
-      PANTOSIM_MEMBER(ControlSpec, rate), PANTOSIM_MEMBER(ControlSpec, delay),
-      PANTOSIM_MEMBER(ControlSpec, time_constant), PANTOSIM_MEMBER(ControlSpec, max_force),
-      PANTOSIM_MEMBER(ControlSpec, sensor_cutoff), PANTOSIM_MEMBER(ControlSpec, target_force),
-      PANTOSIM_MEMBER(ControlSpec, kp), PANTOSIM_MEMBER(ControlSpec, ki),
-      PANTOSIM_MEMBER(ControlSpec, kd), PANTOSIM_MEMBER(ControlSpec, skyhook_damping));
-  bind_spec<PantographSpec>(
-      m, "PantographSpec",
-      "A lumped-mass pantograph: stages from the base to the head, its "
-      "strips, uplift (static and aerodynamic), head, controller and its "
-      "place behind the leading position.",
-      PANTOSIM_MEMBER(PantographSpec, name), PANTOSIM_MEMBER(PantographSpec, static_uplift),
-      PANTOSIM_MEMBER(PantographSpec, contact_stiffness),
-      PANTOSIM_MEMBER(PantographSpec, stop_stiffness), PANTOSIM_MEMBER(PantographSpec, offset),
-      PANTOSIM_MEMBER(PantographSpec, direction), PANTOSIM_MEMBER(PantographSpec, aerodynamic),
-      PANTOSIM_MEMBER(PantographSpec, aerodynamic_trailing),
-      PANTOSIM_MEMBER(PantographSpec, aerodynamic_shares), PANTOSIM_MEMBER(PantographSpec, stages),
-      PANTOSIM_MEMBER(PantographSpec, strips), PANTOSIM_MEMBER(PantographSpec, head),
-      PANTOSIM_MEMBER(PantographSpec, control));
-  bind_spec_list<PantographSpec>(m, "PantographSpecList", "PantographSpec");
-  m.def("thesis_prototype_1", &thesis_prototype_1,
-        "Thesis Table 4.2: Prototype #1 (an August Stemmann pantograph).");
-  m.def("thesis_prototype_2", &thesis_prototype_2,
-        "Thesis Table 4.3: Prototype #2 (a Faiveley pantograph).");
+  bind_line_specs(m);
+  bind_line_spec_lists(m);
+  bind_catenary_specs(m);
+  bind_pantograph_specs(m);
 
   // Run.
   bind_spec<StatisticsWindow>(

@@ -46,6 +46,11 @@ namespace py = pybind11;
 
 void bind_errors(py::module_& m);
 void bind_specs(py::module_& m);
+// Parts of bind_specs(), in files of their own (it calls them first, in this order).
+void bind_line_specs(py::module_& m);
+void bind_line_spec_lists(py::module_& m);
+void bind_catenary_specs(py::module_& m);
+void bind_pantograph_specs(py::module_& m);
 void bind_catenary(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_study(py::module_& m);

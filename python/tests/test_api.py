@@ -25,7 +25,7 @@ SPEC_CLASSES = [
 
 def test_bindings_match_visit_fields() -> None:
     # Every case key of every spec has an attribute named as its C++ member, and every listed
-    # member is reached by a key (python/src/bind_specs.cpp against visit_fields()).
+    # member is reached by a key (python/src/bind_specs*.cpp against visit_fields()).
     assert _pantosim._binding_drift == []
 
 
