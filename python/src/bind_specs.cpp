@@ -2,7 +2,7 @@
 /// The spec structs (case-file tables), Case and the case reader. The spec structs of the line,
 /// the catenary and the pantographs are bound in bind_specs_*.cpp, files of their own so that
 /// the build compiles them on several cores (in one file they were the module's longest compile,
-/// about 7 min under the sanitizers).
+/// 6.5 min under the sanitizers).
 
 #include "spec_binding.hpp"
 
