@@ -2,8 +2,8 @@ file(GLOB_RECURSE PANTOSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(pantosim ${PANTOSIM_SOURCES})
 # Case reading, reports and studies: cold code under the sanitizers (CMakeLists.txt).
 if(PANTOSIM_COLD_CODE_OPTIONS)
-  file(GLOB PANTOSIM_COLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/case/*.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
+  set(PANTOSIM_COLD_SOURCES ${PANTOSIM_SOURCES})
+  list(FILTER PANTOSIM_COLD_SOURCES INCLUDE REGEX "/(case|report|study)/[^/]+\\.cpp$")
   set_source_files_properties(${PANTOSIM_COLD_SOURCES}
     PROPERTIES COMPILE_OPTIONS "${PANTOSIM_COLD_CODE_OPTIONS}")
 endif()
