@@ -586,12 +586,30 @@ bool BandedPartitionedLdlt::factor(const BandedMatrix& a, std::string_view varia
       }
     }
   }
-  schur_t_.assign(schur_.size(), 0.0);
-  schur_inv_diag_.assign(static_cast<size_t>(ns), 0.0);
-  for (int s = 0; s < ns; ++s) {
-    schur_inv_diag_[static_cast<size_t>(s)] = 1.0 / schur_[static_cast<size_t>(s) * ns + s];
-    for (int r = 0; r <= s; ++r)
-      schur_t_[static_cast<size_t>(r) * ns + s] = schur_[static_cast<size_t>(s) * ns + r];
+  // The inverse of the Schur complement, by columns: (L L^T)^{-1} e_c. The solve multiplies
+  // by it (independent multiply-adds) instead of two triangular solves (each row waits for the
+  // one before it).
+  schur_inverse_.assign(static_cast<size_t>(ns) * static_cast<size_t>(ns), 0.0);
+  std::vector<double> column(static_cast<size_t>(ns), 0.0);
+  for (int c = 0; c < ns; ++c) {
+    std::fill(column.begin(), column.end(), 0.0);
+    column[static_cast<size_t>(c)] = 1.0;
+    const double* l = schur_.data();
+    for (int s = 0; s < ns; ++s) {
+      double v = column[static_cast<size_t>(s)];
+      for (int t = std::max(0, (s / b - 1) * b); t < s; ++t)
+        v -= l[static_cast<size_t>(s) * ns + t] * column[static_cast<size_t>(t)];
+      column[static_cast<size_t>(s)] = v / l[static_cast<size_t>(s) * ns + s];
+    }
+    for (int s = ns - 1; s >= 0; --s) {
+      double v = column[static_cast<size_t>(s)];
+      const int end = std::min(ns, (s / b + 2) * b);
+      for (int t = s + 1; t < end; ++t)
+        v -= l[static_cast<size_t>(t) * ns + s] * column[static_cast<size_t>(t)];
+      column[static_cast<size_t>(s)] = v / l[static_cast<size_t>(s) * ns + s];
+    }
+    std::copy(column.begin(), column.end(),
+              schur_inverse_.begin() + static_cast<std::ptrdiff_t>(c) * ns);
   }
   // Couplings of each separator row to the interior rows within the band.
   storage_.resize(static_cast<size_t>(n));
@@ -683,25 +701,15 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x, TaskTeam*
       }
       sx[s] = v;
     }
-    // The Cholesky factor L by rows for the forward pass, L^T by rows for the backward one. The
-    // Schur complement is block tridiagonal (block j's spikes couple separators j - 1 and j),
-    // so L is block bidiagonal: row s has no entries left of the block before its own.
-    const double* l = schur_.data();
-    const double* lt = schur_t_.data();
-    const double* inv = schur_inv_diag_.data();
-    for (int s = 0; s < ns; ++s) {
-      double v = sx[s];
-      for (int t = std::max(0, (s / b - 1) * b); t < s; ++t)
-        v -= l[static_cast<size_t>(s) * ns + t] * sx[t];
-      sx[s] = v * inv[s];
+    // x_S = S^{-1} r_S, column by column of the inverse (a loop over s that is vectorised).
+    for (int s = 0; s < ns; ++s) xs[s] = 0.0;
+    const double* inverse = schur_inverse_.data();
+    for (int c = 0; c < ns; ++c) {
+      const double r = sx[c];
+      const double* column = inverse + static_cast<size_t>(c) * ns;
+      for (int s = 0; s < ns; ++s) xs[s] += column[s] * r;
     }
-    for (int s = ns - 1; s >= 0; --s) {
-      double v = sx[s];
-      const int end = std::min(ns, (s / b + 2) * b);
-      for (int t = s + 1; t < end; ++t) v -= lt[static_cast<size_t>(s) * ns + t] * sx[t];
-      sx[s] = v * inv[s];
-    }
-    for (int s = 0; s < ns; ++s) xs[s] = sx[s];
+    for (int s = 0; s < ns; ++s) sx[s] = xs[s];
     // Block j sees the separator above it (unknowns of block j - 1) at its top and the one
     // below (block j) at its bottom.
     for (int q = 0; q < b; ++q) {

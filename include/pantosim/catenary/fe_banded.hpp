@@ -253,9 +253,8 @@ class BandedPartitionedLdlt {
   // at [coupling_begin_[s], coupling_begin_[s + 1]) for separator unknown s.
   std::vector<int> coupling_begin_, coupling_row_;
   std::vector<double> coupling_value_;
-  std::vector<double> schur_;           ///< Cholesky factor L of the separators' Schur complement
-  std::vector<double> schur_t_;         ///< L^T (row-major), for the backward pass
-  std::vector<double> schur_inv_diag_;  ///< 1 / L(s, s)
+  std::vector<double> schur_;          ///< Cholesky factor L of the separators' Schur complement
+  std::vector<double> schur_inverse_;  ///< its inverse, by columns
   mutable std::vector<double> separator_x_;  ///< solve scratch
   // Truncated spikes, as dense blocks interleaved like the factor: the top rows of block j
   // respond to the separator above it, top_spikes_[(r b + q) lanes + j] to its unknown q (rows
