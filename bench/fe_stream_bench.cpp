@@ -15,7 +15,6 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <variant>
@@ -32,8 +31,8 @@ struct StreamArrays {
   long rows = 0;       // rows of the lane factor, over all lanes, in chunks of kChunk entries
   long bandwidth = 0;  // factor entries per row
   long n = 0;          // the pass's vector length (the solver's storage size)
-  std::vector<double> factor, inv_diag, rhs, x;
-  std::vector<double> up, vp, base, mass, w, kv;
+  AlignedDoubles factor, inv_diag, rhs, x;  // cache-line aligned, as the solver's arrays
+  AlignedDoubles up, vp, base, mass, w, kv;
 };
 
 constexpr long kChunk = 8;  // entries advanced together (one row of eight lanes)
@@ -45,8 +44,8 @@ constexpr long kChunk = 8;  // entries advanced together (one row of eight lanes
 
 template <long B>
 PANTOSIM_STREAM_INLINE void stream_forward(long rows, const double* __restrict f,
-                                           const double* __restrict d,
-                                           const double* __restrict r, double* __restrict x) {
+                                           const double* __restrict d, const double* __restrict r,
+                                           double* __restrict x) {
   for (long i = 0; i < rows; ++i) {
     double acc[kChunk];
     for (long j = 0; j < kChunk; ++j) acc[j] = r[i * kChunk + j];
@@ -150,7 +149,7 @@ void BM_FeStepStream(benchmark::State& state) {
   s.inv_diag.assign(static_cast<size_t>(lane_rows * lanes), 1.0);
   s.rhs.assign(static_cast<size_t>(n), 1.0);
   s.x.assign(static_cast<size_t>(n), 0.0);
-  for (std::vector<double>* v : {&s.up, &s.vp, &s.base, &s.mass, &s.w, &s.kv})
+  for (AlignedDoubles* v : {&s.up, &s.vp, &s.base, &s.mass, &s.w, &s.kv})
     v->assign(static_cast<size_t>(n), 1e-3);
   for (auto _ : state) {
     benchmark::DoNotOptimize(stream(s));
@@ -161,10 +160,10 @@ void BM_FeStepStream(benchmark::State& state) {
   const double moved = 8.0 * (2.0 * static_cast<double>(s.rows * kChunk * b) +
                               static_cast<double>(s.rows * kChunk) * 5.0 + 12.0 * n);
   state.counters["bytes_per_step"] = moved;
-  state.counters["bandwidth"] = benchmark::Counter(
-      moved, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1024);
-  state.counters["real_time_x_bound"] = benchmark::Counter(
-      c.run.time_step, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["bandwidth"] =
+      benchmark::Counter(moved, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["real_time_x_bound"] =
+      benchmark::Counter(c.run.time_step, benchmark::Counter::kIsIterationInvariantRate);
   state.SetLabel(fmt::format("{}, {} lanes, {} unknowns", variant, lanes, n));
 }
 BENCHMARK(BM_FeStepStream)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
