@@ -254,7 +254,7 @@ class BandedPartitionedLdlt {
   std::vector<int> coupling_begin_, coupling_row_;
   std::vector<double> coupling_value_;
   std::vector<double> schur_;          ///< Cholesky factor L of the separators' Schur complement
-  std::vector<double> schur_inverse_;  ///< its inverse, by columns
+  std::vector<double> schur_inverse_;  ///< the Schur complement's inverse, by columns
   mutable std::vector<double> separator_x_;  ///< solve scratch
   // Truncated spikes, as dense blocks interleaved like the factor: the top rows of block j
   // respond to the separator above it, top_spikes_[(r b + q) lanes + j] to its unknown q (rows
