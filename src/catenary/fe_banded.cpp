@@ -927,6 +927,17 @@ void BandedUpdatedSolver::solve_stored(const double* rhs, double* x, TaskTeam* t
   correct(x, true, nullptr, nullptr);
 }
 
+void BandedUpdatedSolver::base_response(int unknown, double tol, double* out, double* work,
+                                        int& first, int& last) const {
+  const double one = 1.0;
+  local_.solve_local(&unknown, &one, 1, tol, out, work, first, last);
+}
+
+void BandedUpdatedSolver::correct_local(double* out, int& first, int& last) const {
+  if (last < first) return;
+  correct(out, false, &first, &last);
+}
+
 void BandedUpdatedSolver::solve_local(const int* rhs_index, const double* rhs_value, int count,
                                       double tol, double* out, double* work, int& first,
                                       int& last) const {

@@ -347,6 +347,11 @@ FeData FeDynamics::make_data(int num_points, const std::vector<int>& slots) cons
   d.response.assign(static_cast<size_t>(num_points), Eigen::VectorXd::Zero(n));
   d.response_first.assign(static_cast<size_t>(num_points), 0);
   d.response_last.assign(static_cast<size_t>(num_points), -1);
+  // Two elements' DOFs per contact point (the one it is in and the last), each response with
+  // room for a typical length, so that stepping does not allocate.
+  d.unit_responses.resize(static_cast<size_t>(8 * std::max(num_points, 1)));
+  for (FeData::UnitResponse& r : d.unit_responses) r.values.reserve(1024);
+  d.unit_scratch = Eigen::VectorXd::Zero(n);
   d.contact.resize(static_cast<size_t>(num_points));
   d.next_contact.resize(static_cast<size_t>(num_points));
   d.slot = slots.empty() ? std::vector<int>(static_cast<size_t>(num_points), 0) : slots;
@@ -448,6 +453,28 @@ void FeDynamics::begin_passes(FeData& d, RunStatistics& statistics) const {
   if (d.trial_slack != d.factored_slack) update_solver(*this, d, statistics);
 }
 
+const FeData::UnitResponse& FeDynamics::unit_response(FeData& d, int dof) const {
+  FeData::UnitResponse* oldest = &d.unit_responses.front();
+  for (FeData::UnitResponse& r : d.unit_responses) {
+    if (r.dof == dof) {
+      r.used = d.unit_response_clock;
+      return r;
+    }
+    if (r.used < oldest->used) oldest = &r;
+  }
+  FeData::UnitResponse& r = *oldest;
+  int first = 0;
+  int last = -1;
+  double* out = d.unit_scratch.data();
+  d.solver.base_response(dof, kLocalTolerance, out, d.work.data(), first, last);
+  r.dof = dof;
+  r.first = first;
+  r.used = d.unit_response_clock;
+  r.values.assign(out + first, out + last + 1);
+  std::fill(out + first, out + last + 1, 0.0);
+  return r;
+}
+
 void FeDynamics::solve_free(FeData& d, int pass, std::span<double> height0,
                             std::span<double> velocity0, Eigen::MatrixXd& compliance,
                             RunStatistics& statistics) const {
@@ -475,24 +502,32 @@ void FeDynamics::solve_free(FeData& d, int pass, std::span<double> height0,
   // full solve runs: with a team, in the time the other thread takes for its part.
   const int P = static_cast<int>(d.next_contact.size());
   const auto responses = [&] {
+    ++d.unit_response_clock;
     for (int p = 0; p < P; ++p) {
       const FeContactPoint& c = d.next_contact[static_cast<size_t>(p)];
       Eigen::VectorXd& s = d.response[static_cast<size_t>(p)];
-      for (int i = d.response_first[static_cast<size_t>(p)];
-           i <= d.response_last[static_cast<size_t>(p)]; ++i)
-        s(i) = 0.0;
-      int idx[4];
-      double val[4];
-      int count = 0;
+      int& first = d.response_first[static_cast<size_t>(p)];
+      int& last = d.response_last[static_cast<size_t>(p)];
+      for (int i = first; i <= last; ++i) s(i) = 0.0;
+      first = static_cast<int>(s.size());
+      last = -1;
       for (int j = 0; j < 4; ++j) {
-        if (c.dofs[static_cast<size_t>(j)] < 0) continue;
-        idx[count] = c.dofs[static_cast<size_t>(j)];
-        val[count] = c.shape[static_cast<size_t>(j)];
-        ++count;
+        const int dof = c.dofs[static_cast<size_t>(j)];
+        if (dof < 0) continue;
+        const FeData::UnitResponse& r = unit_response(d, dof);
+        const double shape = c.shape[static_cast<size_t>(j)];
+        const int len = static_cast<int>(r.values.size());
+        for (int i = 0; i < len; ++i) s(r.first + i) += shape * r.values[static_cast<size_t>(i)];
+        if (len > 0) {
+          first = std::min(first, r.first);
+          last = std::max(last, r.first + len - 1);
+        }
       }
-      d.solver.solve_local(idx, val, count, kLocalTolerance, s.data(), d.work.data(),
-                           d.response_first[static_cast<size_t>(p)],
-                           d.response_last[static_cast<size_t>(p)]);
+      if (last < first) {
+        first = 0;
+        last = -1;
+      }
+      d.solver.correct_local(s.data(), first, last);
     }
   };
   const Alongside alongside = Alongside::of(responses);

@@ -303,6 +303,17 @@ class BandedUpdatedSolver {
   /// [first, last] (zero on entry outside it), `work` scratch of length n, zero on entry/exit.
   void solve_local(const int* rhs_index, const double* rhs_value, int count, double tol,
                    double* out, double* work, int& first, int& last) const;
+  /// The base matrix's response to a unit load at `unknown`, A^{-1} e_unknown (no updates),
+  /// truncated as BandedLdlt::solve_local: written into `out` over the returned [first, last]
+  /// (zero on entry outside it), `work` as there.
+  void base_response(int unknown, double tol, double* out, double* work, int& first,
+                     int& last) const;
+  /// out <- (A + updates)^{-1} A out for an `out` that is a combination of base responses
+  /// (base_response()), nonzero only in [first, last], which is widened to what it writes: the
+  /// updates' correction that solve_local() applies. With the base responses of a contact
+  /// element's unknowns kept, a moving load needs one combination per step instead of one local
+  /// solve.
+  void correct_local(double* out, int& first, int& last) const;
   /// The partitioned factor (for benchmarks and diagnostics).
   const BandedPartitionedLdlt& full_factor() const { return full_; }
 

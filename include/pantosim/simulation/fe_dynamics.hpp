@@ -86,7 +86,20 @@ struct FeData {
   std::vector<double> update_coefficient;  ///< per dropper, its term in the solver
   std::vector<Eigen::VectorXd> response;   ///< per contact point, S^{-1} n_c (local, model order)
   std::vector<int> response_first, response_last;  ///< its written range
-  std::vector<FeContactPoint> next_contact;        ///< per contact point, at the end of the step
+  /// S0^{-1} e_dof for the DOFs of the contact elements met lately (model order, rows
+  /// [first, first + values.size())): each step's responses are their combinations by the
+  /// shape functions, corrected for the slack droppers (BandedUpdatedSolver::correct_local). A
+  /// contact point stays in one element for several steps, and the next element shares a node.
+  struct UnitResponse {
+    int dof = -1;
+    int first = 0;
+    long used = 0;  ///< the step count when last used (the oldest is replaced)
+    std::vector<double> values;
+  };
+  std::vector<UnitResponse> unit_responses;
+  long unit_response_clock = 0;
+  Eigen::VectorXd unit_scratch;              ///< model order, zero between uses
+  std::vector<FeContactPoint> next_contact;  ///< per contact point, at the end of the step
 };
 
 /// The constants of one FE run. Holds a pointer to the line it was made from, which must
@@ -164,6 +177,9 @@ struct FeDynamics {
   /// (`compliance(p, q)`, m/N: displacement at p per unit load at q).
   void solve_free(FeData& d, int pass, std::span<double> height0, std::span<double> velocity0,
                   Eigen::MatrixXd& compliance, RunStatistics& statistics) const;
+  /// S0^{-1} e_dof from `d.unit_responses`, computed there (in place of the least recently
+  /// used) when it is not kept.
+  const FeData::UnitResponse& unit_response(FeData& d, int dof) const;
   /// Dropper states at the end of the step under the contact `forces`; returns true (and
   /// updates the solver when `update` is set) when one changed.
   bool droppers_changed(FeData& d, std::span<const double> forces, bool update,
