@@ -93,7 +93,7 @@ struct FeData {
   struct UnitResponse {
     int dof = -1;
     int first = 0;
-    long used = 0;  ///< the step count when last used (the oldest is replaced)
+    long used = 0;  ///< unit_response_clock (one tick per pass) when last used
     std::vector<double> values;
   };
   std::vector<UnitResponse> unit_responses;
