@@ -28,9 +28,8 @@ namespace {
 
 // The arrays, in the sizes of one solver.
 struct StreamArrays {
-  long rows = 0;       // rows of the lane factor, over all lanes, in chunks of kChunk entries
-  long bandwidth = 0;  // factor entries per row
-  long n = 0;          // the pass's vector length (the solver's storage size)
+  long rows = 0;  // rows of the lane factor, over all lanes, in chunks of kChunk entries
+  long n = 0;     // the pass's vector length (the solver's storage size)
   AlignedDoubles factor, inv_diag, rhs, x;  // cache-line aligned, as the solver's arrays
   AlignedDoubles up, vp, base, mass, w, kv;
 };
@@ -42,6 +41,14 @@ constexpr long kChunk = 8;  // entries advanced together (one row of eight lanes
 // functions below, each compiled for one instruction set, where they are vectorised.
 #define PANTOSIM_STREAM_INLINE inline __attribute__((always_inline))
 
+// acc -= the B entries of factor row i (each kChunk wide): the read both passes make.
+template <long B>
+PANTOSIM_STREAM_INLINE void subtract_row(const double* __restrict f, long i, double* acc) {
+  for (long t = 0; t < B; ++t) {
+    for (long j = 0; j < kChunk; ++j) acc[j] -= f[(i * B + t) * kChunk + j];
+  }
+}
+
 template <long B>
 PANTOSIM_STREAM_INLINE void stream_forward(long rows, const double* __restrict f,
                                            const double* __restrict d, const double* __restrict r,
@@ -49,9 +56,7 @@ PANTOSIM_STREAM_INLINE void stream_forward(long rows, const double* __restrict f
   for (long i = 0; i < rows; ++i) {
     double acc[kChunk];
     for (long j = 0; j < kChunk; ++j) acc[j] = r[i * kChunk + j];
-    for (long t = 0; t < B; ++t) {
-      for (long j = 0; j < kChunk; ++j) acc[j] -= f[(i * B + t) * kChunk + j];
-    }
+    subtract_row<B>(f, i, acc);
     for (long j = 0; j < kChunk; ++j) x[i * kChunk + j] = acc[j] * d[i * kChunk + j];
   }
 }
@@ -62,9 +67,7 @@ PANTOSIM_STREAM_INLINE void stream_backward(long rows, const double* __restrict 
   for (long i = rows - 1; i >= 0; --i) {
     double acc[kChunk];
     for (long j = 0; j < kChunk; ++j) acc[j] = x[i * kChunk + j];
-    for (long t = 0; t < B; ++t) {
-      for (long j = 0; j < kChunk; ++j) acc[j] -= f[(i * B + t) * kChunk + j];
-    }
+    subtract_row<B>(f, i, acc);
     for (long j = 0; j < kChunk; ++j) x[i * kChunk + j] = acc[j];
   }
 }
@@ -143,7 +146,6 @@ void BM_FeStepStream(benchmark::State& state) {
   StreamArrays s;
   // The factor's entries (rows_ + b per lane, b each) and 1/D, counted in rows of kChunk.
   s.rows = lane_rows * lanes / kChunk;
-  s.bandwidth = b;
   s.n = n;
   s.factor.assign(static_cast<size_t>((lane_rows + b) * b * lanes), 1e-3);
   s.inv_diag.assign(static_cast<size_t>(lane_rows * lanes), 1.0);

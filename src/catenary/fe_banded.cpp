@@ -709,13 +709,12 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x, TaskTeam*
       const double* column = inverse + static_cast<size_t>(c) * ns;
       for (int s = 0; s < ns; ++s) xs[s] += column[s] * r;
     }
-    for (int s = 0; s < ns; ++s) sx[s] = xs[s];
     // Block j sees the separator above it (unknowns of block j - 1) at its top and the one
     // below (block j) at its bottom.
     for (int q = 0; q < b; ++q) {
       for (int j = 0; j < P; ++j) {
-        above[lane_at(static_cast<size_t>(q), j, ub)] = j > 0 ? sx[(j - 1) * b + q] : 0.0;
-        below[lane_at(static_cast<size_t>(q), j, ub)] = j < P - 1 ? sx[j * b + q] : 0.0;
+        above[lane_at(static_cast<size_t>(q), j, ub)] = j > 0 ? xs[(j - 1) * b + q] : 0.0;
+        below[lane_at(static_cast<size_t>(q), j, ub)] = j < P - 1 ? xs[j * b + q] : 0.0;
       }
     }
   };
