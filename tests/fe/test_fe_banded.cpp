@@ -208,6 +208,35 @@ TEST(FeBanded, UpdatedSolverMatchesTheUpdatedMatrix) {
       }
       EXPECT_EQ(work[static_cast<size_t>(i)], 0.0);
     }
+    // The same load as a combination of the base matrix's unit responses (base_response), then
+    // the updates' correction (correct_local), as the FE step builds its contact responses.
+    std::vector<double> combined(static_cast<size_t>(n), 0.0);
+    std::vector<double> unit(static_cast<size_t>(n), 0.0);
+    int c_first = n;
+    int c_last = -1;
+    for (int k = 0; k < 2; ++k) {
+      int f = 0;
+      int l = -1;
+      solver.base_response(idx[k], 1e-14, unit.data(), work.data(), f, l);
+      for (int i = f; i <= l; ++i) {
+        combined[static_cast<size_t>(i)] += val[k] * unit[static_cast<size_t>(i)];
+        unit[static_cast<size_t>(i)] = 0.0;
+      }
+      c_first = std::min(c_first, f);
+      c_last = std::max(c_last, l);
+    }
+    solver.correct_local(combined.data(), c_first, c_last);
+    for (int i = 0; i < n; ++i) {
+      const double expected = full[static_cast<size_t>(i)];
+      if (i < c_first || i > c_last) {
+        EXPECT_EQ(combined[static_cast<size_t>(i)], 0.0);
+        EXPECT_LE(std::abs(expected), 1e-13) << "combined, truncated row " << i;
+      } else {
+        ASSERT_NEAR(combined[static_cast<size_t>(i)], expected, 1e-13)
+            << set << " combined, row " << i;
+      }
+      EXPECT_EQ(work[static_cast<size_t>(i)], 0.0);
+    }
   }
 }
 
