@@ -170,19 +170,27 @@ StoredBandedProduct::StoredBandedProduct(const BandedMatrix& a, const BandedPart
   }
 }
 
-void StoredBandedProduct::multiply(const double* x, double* y) const {
+void StoredBandedProduct::multiply(const double* x, double* y, TaskTeam* team) const {
   if (rows_ == 0) {
     whole_.multiply(x, y);
     return;
   }
-  // Each group of lanes by the kernels of its width (groups_ = 2: half the lanes each).
+  // Each group of lanes by the kernels of its width (groups_ = 2: half the lanes each), on a
+  // member of the team of its own when there is one; then the rest on the calling thread.
   const auto* kernels = static_cast<const simd::Kernels*>(group_kernels_);
   const int nu = static_cast<int>(distance_.size());
   const long width = lanes_ / groups_;
-  for (long g = 0; g < groups_; ++g) {
+  const auto group = [&](int member) {
+    if (member >= groups_) return;
+    const long g = member;
     const long rows = static_cast<long>(rows_) * width;
     kernels->lane_product(nu, distance_.data(), rows_, lower_.data() + g * rows * nu,
                           diag_.data() + g * rows, x + g * rows, y + g * rows);
+  };
+  if (groups_ > 1 && team != nullptr && team->size() >= groups_) {
+    team->run(group);
+  } else {
+    for (int g = 0; g < groups_; ++g) group(g);
   }
   std::fill(y + static_cast<long>(rows_) * lanes_, y + size_, 0.0);
   for (size_t k = 0; k < rest_value_.size(); ++k) {

@@ -102,13 +102,14 @@ void add_sparse_forces(const FeDynamics& m, FeData& d, const std::vector<unsigne
   }
 }
 
-// y = M x in the stored order (the diagonal when lumped).
-void stored_mass_times(const FeDynamics& m, const double* x, double* y) {
+// y = M x in the stored order (the diagonal when lumped), a consistent M's product shared by
+// `team` when there is one.
+void stored_mass_times(const FeDynamics& m, const double* x, double* y, TaskTeam* team) {
   if (m.lumped) {
     const double* diag = m.mass_diagonal.data();
     for (Eigen::Index i = 0; i < m.mass_diagonal.size(); ++i) y[i] = diag[i] * x[i];
   } else {
-    m.mass_product.multiply(x, y);
+    m.mass_product.multiply(x, y, team);
   }
 }
 
@@ -407,16 +408,16 @@ void FeDynamics::predict(FeData& d, std::span<const double> forces) const {
       up[i] = u[i] + dt * v[i] + sc.cu * a[i];
       vp[i] = v[i] + sc.cvel * a[i];
     }
-    stiffness_product.multiply(up, w);
-    stiffness_product.multiply(vp, kv);
-    stored_mass_times(*this, vp, mx);
+    stiffness_product.multiply(up, w, d.team);
+    stiffness_product.multiply(vp, kv, d.team);
+    stored_mass_times(*this, vp, mx, d.team);
     for (int i = 0; i < n; ++i) w[i] += rayleigh_stiffness * kv[i] + rayleigh_mass * mx[i];
     // HHT: alpha r0, the internal force at the current state; its linear part
     // K0 (u + bR v) + aR M v by products too (base as scratch).
     if (alpha != 0.0) {
       for (int i = 0; i < n; ++i) r[i] = u[i] + rayleigh_stiffness * v[i];
-      stiffness_product.multiply(r, base);
-      stored_mass_times(*this, v, mx);
+      stiffness_product.multiply(r, base, d.team);
+      stored_mass_times(*this, v, mx, d.team);
       for (int i = 0; i < n; ++i) base[i] = alpha * (base[i] + rayleigh_mass * mx[i]);
     } else {
       std::fill(base, base + n, 0.0);
@@ -637,7 +638,7 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
     base[i] -= damper_scale * damper_coefficient[k] * a1[i];
   }
   if (!lumped) {
-    mass_product.multiply(a1, d.rhs.data());
+    mass_product.multiply(a1, d.rhs.data(), d.team);
     sc.mass = d.rhs.data();
   }
   // The next step's predictors come out of the same pass, except before a step that makes the

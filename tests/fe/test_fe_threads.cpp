@@ -98,16 +98,20 @@ TEST(FeThreads, TwoGroupsSolveAndMultiplyExactlyAsOne) {
           ASSERT_EQ(x3[static_cast<size_t>(two.storage_index(i))], want)
               << variant << " b " << b << " n " << n << " row " << i;
         }
-        // The product in either layout, entry by entry.
+        // The product in either layout, entry by entry, and with the groups shared by a team.
         const StoredBandedProduct p1(a, one);
         const StoredBandedProduct p2(a, two);
         std::vector<double> y1(static_cast<size_t>(size), 1.0);
         std::vector<double> y2(static_cast<size_t>(size), 1.0);
+        std::vector<double> y3(static_cast<size_t>(size), 1.0);
         p1.multiply(r1.data(), y1.data());
         p2.multiply(r2.data(), y2.data());
+        p2.multiply(r2.data(), y3.data(), &team);
         for (int i = 0; i < n; ++i) {
-          ASSERT_EQ(y2[static_cast<size_t>(two.storage_index(i))],
-                    y1[static_cast<size_t>(one.storage_index(i))])
+          const double want = y1[static_cast<size_t>(one.storage_index(i))];
+          ASSERT_EQ(y2[static_cast<size_t>(two.storage_index(i))], want)
+              << variant << " b " << b << " n " << n << " row " << i;
+          ASSERT_EQ(y3[static_cast<size_t>(two.storage_index(i))], want)
               << variant << " b " << b << " n " << n << " row " << i;
         }
       }

@@ -116,8 +116,9 @@ class StoredBandedProduct {
   StoredBandedProduct() = default;
   StoredBandedProduct(const BandedMatrix& a, const BandedPartitionedLdlt& layout);
   /// y = A x, both of length layout.storage_size() (padding zero in x, written zero in y), not
-  /// aliased. Does not allocate.
-  void multiply(const double* x, double* y) const;
+  /// aliased. Does not allocate. With two groups of lanes and a `team` of at least two, each
+  /// group's rows are multiplied by a member of its own (the same results).
+  void multiply(const double* x, double* y, TaskTeam* team = nullptr) const;
 
  private:
   int rows_ = 0;    ///< rows per interior block (0: not partitioned, `whole_` is used)
