@@ -949,8 +949,7 @@ void BandedUpdatedSolver::solve_local(const int* rhs_index, const double* rhs_va
                                       double tol, double* out, double* work, int& first,
                                       int& last) const {
   local_.solve_local(rhs_index, rhs_value, count, tol, out, work, first, last);
-  if (last < first) return;
-  correct(out, false, &first, &last);
+  correct_local(out, first, last);
 }
 
 }  // namespace pantosim

@@ -195,19 +195,26 @@ TEST(FeBanded, UpdatedSolverMatchesTheUpdatedMatrix) {
     full[static_cast<size_t>(idx[0])] = val[0];
     full[static_cast<size_t>(idx[1])] = val[1];
     direct.solve(full.data());
+    // A truncated response against the direct solution: zero outside [first, last], where the
+    // direct one is negligible, and the scratch left zero.
+    const auto expect_response = [&](const std::vector<double>& x, int first, int last,
+                                     const char* what) {
+      for (int i = 0; i < n; ++i) {
+        const double expected = full[static_cast<size_t>(i)];
+        if (i < first || i > last) {
+          EXPECT_EQ(x[static_cast<size_t>(i)], 0.0) << what << ", row " << i;
+          EXPECT_LE(std::abs(expected), 1e-13) << what << ", truncated row " << i;
+        } else {
+          ASSERT_NEAR(x[static_cast<size_t>(i)], expected, 1e-13)
+              << set << " " << what << ", row " << i;
+        }
+        EXPECT_EQ(work[static_cast<size_t>(i)], 0.0);
+      }
+    };
     int first = 0;
     int last = -1;
     solver.solve_local(idx, val, 2, 1e-14, out.data(), work.data(), first, last);
-    for (int i = 0; i < n; ++i) {
-      const double expected = full[static_cast<size_t>(i)];
-      if (i < first || i > last) {
-        EXPECT_EQ(out[static_cast<size_t>(i)], 0.0);
-        EXPECT_LE(std::abs(expected), 1e-13) << "truncated row " << i;
-      } else {
-        ASSERT_NEAR(out[static_cast<size_t>(i)], expected, 1e-13) << set << " row " << i;
-      }
-      EXPECT_EQ(work[static_cast<size_t>(i)], 0.0);
-    }
+    expect_response(out, first, last, "local solve");
     // The same load as a combination of the base matrix's unit responses (base_response), then
     // the updates' correction (correct_local), as the FE step builds its contact responses.
     std::vector<double> combined(static_cast<size_t>(n), 0.0);
@@ -226,17 +233,7 @@ TEST(FeBanded, UpdatedSolverMatchesTheUpdatedMatrix) {
       c_last = std::max(c_last, l);
     }
     solver.correct_local(combined.data(), c_first, c_last);
-    for (int i = 0; i < n; ++i) {
-      const double expected = full[static_cast<size_t>(i)];
-      if (i < c_first || i > c_last) {
-        EXPECT_EQ(combined[static_cast<size_t>(i)], 0.0);
-        EXPECT_LE(std::abs(expected), 1e-13) << "combined, truncated row " << i;
-      } else {
-        ASSERT_NEAR(combined[static_cast<size_t>(i)], expected, 1e-13)
-            << set << " combined, row " << i;
-      }
-      EXPECT_EQ(work[static_cast<size_t>(i)], 0.0);
-    }
+    expect_response(combined, c_first, c_last, "combined");
   }
 }
 
