@@ -38,6 +38,9 @@ target_compile_options(pantosim_warnings INTERFACE -Wall -Wextra -Wpedantic
 if(PANTOSIM_SANITIZE AND PANTOSIM_WARNINGS_AS_ERRORS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(pantosim_warnings INTERFACE -Wno-error=maybe-uninitialized)
 endif()
+# The asan preset (CMakePresets.json) builds with -g1, line tables only: the sanitizers' reports
+# still name function, file and line; a large file compiles about a fifth faster than with -g
+# (python/src/bind_study.cpp: 69 s against 87 s) into an object of half the size.
 if(PANTOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -18,7 +18,13 @@ target_compile_definitions(pantosim_tests PRIVATE
 # build's time. So helpers in a file's anonymous namespace need names of their own, and what
 # several files share lives in tests/support/.
 set_target_properties(pantosim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PANTOSIM_TEST_BATCH})
-gtest_discover_tests(pantosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Each test its own ctest test, but for the standards regression: its tests share the runs of the
+# standards cases (tests/regression/test_standards.cpp runs each once per process), so they are one
+# ctest test, StandardsRegression, which runs each case once rather than once per test.
+gtest_discover_tests(pantosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+                     TEST_FILTER "-StandardsRegression.*")
+add_test(NAME StandardsRegression COMMAND pantosim_tests --gtest_filter=StandardsRegression.*)
+set_tests_properties(StandardsRegression PROPERTIES TIMEOUT 600 COST 50)
 # The FE tests and the standards regression again with the baseline SIMD kernels, so that every
 # kernel variant the build machine runs is checked (the default run uses the widest).
 # Under the sanitizers the FE and modal unit tests suffice for the kernels' memory checks; the
@@ -67,12 +73,9 @@ set(PANTOSIM_TEST_COSTS
   Cli.ModesOfAnFeLineUpToAFrequency 75
   FeThreads.RunsGiveTheSameResultsBitForBitOnOneThreadOrTwo 66
   MovingWindow.ARunMatchesTheWholeLineWithinOnePercentOfSigma 61
-  StandardsRegression.KeyStatisticsAsRecorded 47
-  StandardsRegression.MeanForceIsTheStaticForce 46
   LineOverlap.SectionsRiseToTheirAnchorsAndThePantographTouchesBoth 46
   ModelFuzz.RandomValidLookingModelsRunCleanly 21
-  CliWarnings.TheLongLineExampleStatesItsChosenMAndWarnsWithItsEstimatedError 20
-  StandardsRegression.TrailingPantographDoesNotReachTheLeadingOne 19)
+  CliWarnings.TheLongLineExampleStatesItsChosenMAndWarnsWithItsEstimatedError 20)
 set(cost_script "")
 while(PANTOSIM_TEST_COSTS)
   list(POP_FRONT PANTOSIM_TEST_COSTS name cost)
