@@ -15,6 +15,8 @@ namespace {
 // step's serial part between two parallel ones takes tens of microseconds).
 constexpr int kSpins = 1 << 15;
 
+std::atomic<long> g_made{0};  // TaskTeam::made()
+
 }  // namespace
 
 #if defined(__linux__)
@@ -35,6 +37,7 @@ thread_local cpu_set_t t_saved;
 // members.
 TaskTeam::TaskTeam(int size) {
   for (int i = 1; i < size; ++i) helpers_.emplace_back([this, i] { serve(i); });
+  if (!helpers_.empty()) g_made.fetch_add(1, std::memory_order_relaxed);
 #if defined(__linux__)
   if (helpers_.empty()) return;
   owner_ = pthread_self();
@@ -117,6 +120,8 @@ void TaskTeam::run(void (*task)(void*, int), void* context) {
     }
   }
 }
+
+long TaskTeam::made() { return g_made.load(std::memory_order_relaxed); }
 
 int TaskTeam::available_cpus() {
 #if defined(__linux__)

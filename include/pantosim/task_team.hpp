@@ -31,6 +31,8 @@ class TaskTeam {
   /// The CPUs the calling thread may run on (on Linux its affinity set, the one it had before
   /// its teams bound it; elsewhere the hardware's threads; at least 1).
   static int available_cpus();
+  /// Teams with helper threads made so far by this process (for tests and diagnostics).
+  static long made();
 
   /// One step of a spin-wait (the processor's pause hint), for members that wait for each other
   /// inside a task.

@@ -503,11 +503,18 @@ def _write(path: Path, text: str) -> None:
     pantosim.write_file_atomic(path, text)
 
 
+def _available_cpus() -> int:
+    """The CPUs this process may run on (its affinity set where the system has one)."""
+    if hasattr(os, "sched_getaffinity"):
+        return max(1, len(os.sched_getaffinity(0)))
+    return os.cpu_count() or 1
+
+
 def run_study(cases: Path, out: Path, docs: Path | None, figures: bool, jobs: int,
               quiet: bool) -> int:
     study = read_study(cases)
     runs = plan(study)
-    workers = jobs if jobs > 0 else (os.cpu_count() or 1)
+    workers = jobs if jobs > 0 else _available_cpus()
     start = time.perf_counter()
     if not quiet:
         print(f"standards study: {len(runs)} runs on {workers} threads", file=sys.stderr)

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "pantosim/study/run_case.hpp"
+#include "pantosim/task_team.hpp"
 
 namespace pantosim {
 
@@ -82,7 +83,12 @@ std::string range_value(double v) {
 /// Run one grid point; its statistics or its error.
 void run_point(const CaseSource& source, SweepPoint& point) {
   try {
-    const Case c = load_case(source, point.overrides);
+    Case c = load_case(source, point.overrides);
+    // A sweep's parallelism is its points: each runs on one thread, whatever run.threads says
+    // (the results are the same bit for bit, docs/fe-model.md "Threads"). Teams of points run
+    // at once would bind their helpers to the same CPUs, and a sweep on an executor cannot
+    // know how many of its points run at once.
+    c.run.threads = 1;
     point.statistics = run_case(c).statistics;
   } catch (const std::exception& e) {
     point.statistics.clear();
@@ -213,7 +219,8 @@ std::vector<SweepPoint> sweep(const CaseSource& source, const std::vector<Vary>&
   // its own inputs, so neither the thread count nor the order of completion changes a result.
   const int total = static_cast<int>(num_points);
   const int num_known = static_cast<int>(num_points - queue.size());
-  int num_workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  // 0: every CPU the process may run on (its affinity set, as taskset or a container gives it).
+  int num_workers = threads > 0 ? threads : TaskTeam::available_cpus();
   num_workers = std::max(1, std::min(num_workers, static_cast<int>(queue.size())));
   if (queue.empty()) num_workers = 0;
 

@@ -1,9 +1,12 @@
-// parse_vary() grammar and the sweep's independence from the thread count.
+// parse_vary() grammar, the sweep's independence from the thread count, and its points on one
+// thread each.
 
 #include <gtest/gtest.h>
 
 #include "pantosim/error.hpp"
+#include "pantosim/study/run_case.hpp"
 #include "pantosim/study/sweep.hpp"
+#include "pantosim/task_team.hpp"
 
 namespace pantosim {
 namespace {
@@ -87,6 +90,30 @@ TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(one[1].overrides[0].value, "150");
   EXPECT_EQ(one[1].overrides[1].value, "7000");
   EXPECT_EQ(one[2].overrides[0].value, "250");
+}
+
+// A case that asks for two threads: run alone it makes a team (where two CPUs are free to it),
+// as a sweep's point it runs on one thread, with the same statistics bit for bit.
+TEST(Sweep, PointsRunOnOneThreadEachWhateverTheCaseAsks) {
+  const std::vector<Override> set = {{"run.end_m", "60"},
+                                     {"run.window.x_min_m", "20"},
+                                     {"run.window.x_max_m", "60"},
+                                     {"run.threads", "2"}};
+  const CaseSource source{PANTOSIM_SOURCE_DIR "/cases/standards/benchmark-2015-320.toml", set};
+  const long before = TaskTeam::made();
+  const CaseResult alone = run_case(load_case(source));
+  const bool team = TaskTeam::available_cpus() >= 2;
+  EXPECT_EQ(TaskTeam::made(), before + (team ? 1 : 0));
+  for (int workers : {1, 2}) {
+    const long now = TaskTeam::made();
+    const auto points = sweep(source, {parse_vary("run.speed_kmh=320,300")}, workers);
+    EXPECT_EQ(TaskTeam::made(), now) << workers << " workers";
+    ASSERT_EQ(points.size(), 2u);
+    ASSERT_TRUE(points[0].error.empty()) << points[0].error;
+    EXPECT_EQ(points[0].statistics[0].mean, alone.statistics[0].mean);
+    EXPECT_EQ(points[0].statistics[0].std, alone.statistics[0].std);
+    EXPECT_EQ(points[0].statistics[0].max, alone.statistics[0].max);
+  }
 }
 
 }  // namespace

@@ -52,7 +52,10 @@ struct SweepResume {
   std::function<void(std::size_t, const SweepPoint&)> finished;
 };
 
-/// The full grid (sweep_grid()), each point run with `threads` workers (0 = all cores).
+/// The full grid (sweep_grid()), each point run with `threads` workers (0 = all cores: every
+/// CPU of the process's affinity set, TaskTeam::available_cpus()). Each point runs on one thread
+/// whatever its run.threads (the same results bit for bit): the sweep's parallelism is its
+/// points.
 /// Points are independent; results are in grid order and do not depend on `threads`, nor on
 /// which points came from `resume.known`. `progress` is called with (points done, points total)
 /// from the calling thread, known points counting as done.
