@@ -33,6 +33,11 @@ class TaskTeam {
   static int available_cpus();
   /// Teams with helper threads made so far by this process (for tests and diagnostics).
   static long made();
+  /// Whether `team` (may be null) can give each of `parts` parts (more than one) a member of its
+  /// own: the condition for sharing a step's groups of lanes.
+  static bool shares(const TaskTeam* team, int parts) {
+    return parts > 1 && team != nullptr && team->size() >= parts;
+  }
 
   /// One step of a spin-wait (the processor's pause hint), for members that wait for each other
   /// inside a task.

@@ -116,6 +116,7 @@ from ._pantosim import (  # noqa: F401  (re-exported API)
     assess_output_files,
     assess_result,
     assessment_json,
+    available_cpus,
     bare_wire_frequency_hz,
     build_case_line,
     case_diagnostics,

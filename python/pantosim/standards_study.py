@@ -18,7 +18,6 @@ is byte-deterministic (fixed formats, no timings). Exit status: 0 ok, 2 bad inpu
 
 from __future__ import annotations
 
-import os
 import sys
 import time
 import tomllib
@@ -503,18 +502,13 @@ def _write(path: Path, text: str) -> None:
     pantosim.write_file_atomic(path, text)
 
 
-def _available_cpus() -> int:
-    """The CPUs this process may run on (its affinity set where the system has one)."""
-    if hasattr(os, "sched_getaffinity"):
-        return max(1, len(os.sched_getaffinity(0)))
-    return os.cpu_count() or 1
-
-
 def run_study(cases: Path, out: Path, docs: Path | None, figures: bool, jobs: int,
               quiet: bool) -> int:
     study = read_study(cases)
     runs = plan(study)
-    workers = jobs if jobs > 0 else _available_cpus()
+    import pantosim
+
+    workers = jobs if jobs > 0 else pantosim.available_cpus()
     start = time.perf_counter()
     if not quiet:
         print(f"standards study: {len(runs)} runs on {workers} threads", file=sys.stderr)

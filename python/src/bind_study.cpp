@@ -19,6 +19,7 @@
 #include "pantosim/study/run_case.hpp"
 #include "pantosim/study/statics.hpp"
 #include "pantosim/study/view.hpp"
+#include "pantosim/task_team.hpp"
 
 namespace pantosim::python {
 
@@ -243,6 +244,9 @@ void bind_study(py::module_& m) {
       "The library's sweep (pantosim sweep): the grid over `vary` (first slowest), each point "
       "re-read from `source` and run on `threads` workers (0 = all cores); a failed point "
       "carries its error. progress(done, total) is called with the GIL held.");
+  m.def("available_cpus", &TaskTeam::available_cpus,
+        "The CPUs this process may run on (its affinity set on Linux, at least 1): the workers "
+        "of threads=0 / --jobs 0.");
 
   py::class_<SpreadStatistic>(m, "SpreadStatistic",
                               "One statistic's spread over the points of a group.")

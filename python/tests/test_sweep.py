@@ -106,3 +106,10 @@ def test_dask_cluster_equals_local(local: pantosim.SweepResult, proto1: Path) ->
         cluster.close()
     assert remote == local
     assert remote.to_json() == local.to_json()
+
+
+def test_all_cores_means_the_cpus_of_the_affinity_set() -> None:
+    # threads=0 / --jobs 0 workers: the CPUs the process may run on, as the OS reports them.
+    import os
+
+    assert pantosim.available_cpus() == len(os.sched_getaffinity(0))

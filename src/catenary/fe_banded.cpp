@@ -187,7 +187,7 @@ void StoredBandedProduct::multiply(const double* x, double* y, TaskTeam* team) c
     kernels->lane_product(nu, distance_.data(), rows_, lower_.data() + g * rows * nu,
                           diag_.data() + g * rows, x + g * rows, y + g * rows);
   };
-  if (groups_ > 1 && team != nullptr && team->size() >= groups_) {
+  if (TaskTeam::shares(team, groups_)) {
     team->run(group);
   } else {
     for (int g = 0; g < groups_; ++g) group(g);
@@ -736,7 +736,7 @@ void BandedPartitionedLdlt::solve_stored(const double* rhs, double* x, TaskTeam*
                            below + g * ub * width,
                            x + rows + static_cast<size_t>(m - bottom_rows_) * width);
   };
-  if (groups_ > 1 && team != nullptr && team->size() >= groups_) {
+  if (TaskTeam::shares(team, groups_)) {
     std::atomic<int> solved{0};      // the other members' interiors done
     std::atomic<bool> ready{false};  // the separators known
     const auto task = [&](int member) {

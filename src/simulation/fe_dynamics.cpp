@@ -650,7 +650,7 @@ double FeDynamics::accept(FeData& d, long step, std::span<const double> forces,
   double finite = 0.0;
   const BandedPartitionedLdlt& layout = d.solver.full_factor();
   const int threads = layout.groups();
-  if (d.team != nullptr && threads > 1 && d.team->size() >= threads) {
+  if (TaskTeam::shares(d.team, threads)) {
     double part[2] = {0.0, 0.0};
     const auto pass = [&](int member) {
       if (member >= threads) return;

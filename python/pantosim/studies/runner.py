@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .. import parse_override, read_case, run_case, run_point, sweep
+from .. import available_cpus, parse_override, read_case, run_case, run_point, sweep
 
 
 @dataclass(frozen=True)
@@ -80,11 +80,11 @@ class RunResults:
 
 class Runner:
     """Runs cases of one folder: point and full runs on a thread pool of ``jobs`` threads,
-    sweeps on as many library threads. ``jobs`` 0 means every core."""
+    sweeps on as many library threads. ``jobs`` 0 means every CPU the process may run on."""
 
     def __init__(self, folder: Path, jobs: int, quiet: bool):
         self.folder = folder
-        self.jobs = jobs if jobs > 0 else (os.cpu_count() or 1)
+        self.jobs = jobs if jobs > 0 else available_cpus()
         self.quiet = quiet
         self._started = time.perf_counter()
 
