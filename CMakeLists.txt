@@ -22,6 +22,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# The FE natural modes' shift-and-invert Lanczos (catenary/fe_modes.cpp; Debian: libspectra-dev).
+find_package(Spectra 1.0 REQUIRED)
 # Result files for other tools (report/data_files.hpp): MATLAB v7.3 files by libmatio, which
 # writes them through HDF5, and plain HDF5 files by the HDF5 C library
 # (Debian: libmatio-dev, which brings libhdf5-dev).

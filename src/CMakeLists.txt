@@ -42,5 +42,6 @@ target_include_directories(pantosim PUBLIC
 target_link_libraries(pantosim
   PUBLIC Eigen3::Eigen
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
+          Spectra::Spectra
           PkgConfig::MATIO PkgConfig::HDF5 $<BUILD_INTERFACE:pantosim_warnings>)
 set_target_properties(pantosim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -70,7 +70,6 @@ endif()
 # under the sanitizers (asan preset, 2 cores), where the order matters most; a name that no
 # longer exists is ignored. The add_test() ones above and python_tests have theirs beside them.
 set(PANTOSIM_TEST_COSTS
-  Cli.ModesOfAnFeLineUpToAFrequency 75
   FeThreads.RunsGiveTheSameResultsBitForBitOnOneThreadOrTwo 66
   MovingWindow.ARunMatchesTheWholeLineWithinOnePercentOfSigma 61
   LineOverlap.SectionsRiseToTheirAnchorsAndThePantographTouchesBoth 46

@@ -304,7 +304,8 @@ void bind_catenary(py::module_& m) {
   py::class_<FeModes>(m, "FeModes", "The lowest natural modes of the FE line, every dropper taut.")
       .def_readonly("omega", &FeModes::omega, "rad/s, ascending")
       .def_readonly("shapes", &FeModes::shapes, "(n, N), M-orthonormal")
-      .def_readonly("iterations", &FeModes::iterations, "subspace iterations used")
+      .def_readonly("iterations", &FeModes::iterations,
+                    "Lanczos restarts, summed over the slices (0: solved dense)")
       .def_property_readonly(
           "frequencies_hz",
           [](const FeModes& f) {
@@ -317,8 +318,9 @@ void bind_catenary(py::module_& m) {
           "Hz, (N,)")
       .def("frequency_hz", &FeModes::frequency_hz, py::arg("i"), "Hz, mode i (0-based)");
   m.def("compute_fe_modes", &compute_fe_modes, py::arg("model"), py::arg("statics"),
-        py::arg("num_modes"), py::arg("tolerance") = 1e-12,
-        "The num_modes lowest modes of the FE line about its statics (subspace iteration).",
+        py::arg("num_modes"), py::arg("tolerance") = 1e-10,
+        "The num_modes lowest modes of the FE line about its statics (shift-and-invert Lanczos "
+        "on counted slices of the spectrum; tolerance: its relative residual).",
         py::call_guard<py::gil_scoped_release>());
 
   m.def("compute_fe_modes_below", &compute_fe_modes_below, py::arg("model"), py::arg("statics"),

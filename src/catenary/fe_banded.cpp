@@ -198,12 +198,13 @@ void StoredBandedProduct::multiply(const double* x, double* y, TaskTeam* team) c
   }
 }
 
-bool BandedLdlt::factor(const BandedMatrix& a) {
+bool BandedLdlt::factor(const BandedMatrix& a, bool definite) {
   n_ = a.size();
   b_ = a.bandwidth();
   const int n = n_;
   const int b = b_;
   ok_ = false;
+  negative_ = 0;
   inv_diag_.assign(static_cast<size_t>(n), 0.0);
   lower_ = a.lower_entries();
   pivot_.assign(static_cast<size_t>(n), 0.0);
@@ -227,7 +228,17 @@ bool BandedLdlt::factor(const BandedMatrix& a) {
     }
     double di = a.diagonal(i);
     for (int p = t0; p < b; ++p) di -= t[p] * row[p];
-    if (!(di > 0.0) || !std::isfinite(di)) return false;
+    if (definite) {
+      if (!(di > 0.0) || !std::isfinite(di)) return false;
+    } else {
+      // The row's size: its diagonal and lower entries in A (row i of `a`, not yet overwritten
+      // there; `row` holds the factor now).
+      double scale = std::abs(a.diagonal(i));
+      const double* arow = a.lower_entries().data() + static_cast<size_t>(i) * b;
+      for (int p = t0; p < b; ++p) scale += std::abs(arow[p]);
+      if (!std::isfinite(di) || !(std::abs(di) > 1e-12 * scale)) return false;
+      if (di < 0.0) ++negative_;
+    }
     d[i] = di;
     inv_diag_[static_cast<size_t>(i)] = 1.0 / di;
   }

@@ -1,24 +1,287 @@
 #include "pantosim/catenary/fe_modes.hpp"
 
+#include <Spectra/SymGEigsShiftSolver.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "pantosim/error.hpp"
 
 namespace pantosim {
+namespace {
+
+// Below this size the eigenproblem is solved dense (every eigenpair at once).
+constexpr int kDenseSize = 200;
+// Wanted eigenvalues per slice of the spectrum (docs/fe-model.md, "Natural modes").
+constexpr int kSliceModes = 40;
+
+std::string hz(double lambda) {
+  return std::to_string(std::sqrt(std::max(lambda, 0.0)) / (2.0 * std::numbers::pi));
+}
+
+// K - sigma M and its LDL^T (indefinite, no pivoting).
+struct Shifted {
+  BandedMatrix matrix;
+  BandedLdlt factor;
+};
+
+bool factor_at(const BandedMatrix& k, const BandedMatrix& m, double sigma, Shifted& s) {
+  s.matrix = k;
+  s.matrix.add_scaled(m, -sigma);
+  return s.factor.factor(s.matrix, false);
+}
+
+// The number of eigenvalues of K phi = lambda M phi below sigma (Sylvester's law of inertia:
+// the negative pivots of K - sigma M). A pivot near zero means sigma (nearly) is an
+// eigenvalue: sigma is moved up by a relative 1e-10, doubled at each try, and updated to the
+// value used.
+int count_below(const BandedMatrix& k, const BandedMatrix& m, double& sigma, Shifted& s) {
+  const double start = sigma;
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    if (factor_at(k, m, sigma, s)) return s.factor.negative_pivots();
+    sigma = start + (std::abs(start) + std::numeric_limits<double>::min()) * 1e-10 *
+                        std::ldexp(1.0, attempt);
+  }
+  throw SimulationError("FE modes: K - sigma M cannot be factorised near " + hz(start) + " Hz");
+}
+
+// Spectra's operator of the shift-and-invert mode: y = (K - sigma M)^{-1} x.
+class ShiftInvert {
+ public:
+  using Scalar = double;
+  ShiftInvert(const BandedMatrix& k, const BandedMatrix& m) : k_(k), m_(m) {}
+  Eigen::Index rows() const { return k_.size(); }
+  Eigen::Index cols() const { return k_.size(); }
+  void set_shift(double sigma) {
+    if (!factor_at(k_, m_, sigma, shifted_))
+      throw SimulationError("FE modes: K - sigma M cannot be factorised at " + hz(sigma) + " Hz");
+  }
+  void perform_op(const double* x, double* y) const {
+    std::copy(x, x + k_.size(), y);
+    shifted_.factor.solve(y);
+  }
+
+ private:
+  const BandedMatrix& k_;
+  const BandedMatrix& m_;
+  Shifted shifted_;
+};
+
+// Spectra's product with B = M.
+class MassProduct {
+ public:
+  using Scalar = double;
+  explicit MassProduct(const BandedMatrix& m) : m_(m) {}
+  Eigen::Index rows() const { return m_.size(); }
+  Eigen::Index cols() const { return m_.size(); }
+  void perform_op(const double* x, double* y) const { m_.multiply(x, y); }
+
+ private:
+  const BandedMatrix& m_;
+};
+
+Eigen::MatrixXd dense(const BandedMatrix& a) {
+  const int n = a.size();
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = std::max(0, i - a.bandwidth()); j <= i; ++j) d(i, j) = d(j, i) = a(i, j);
+  }
+  return d;
+}
+
+// The eigenpairs with lambda in [low, high) (exactly `wanted` of them, by the counts), by
+// shift-and-invert Lanczos about the middle: the eigenvalues of the slice are the `wanted`
+// nearest the shift, and a quarter more (at least 4) beyond them are asked for too, so that
+// the slice's own converge well. (An exactly repeated eigenvalue, which a Lanczos iteration in
+// exact arithmetic finds once, is found as often as it occurs through round-off and the
+// restarts: FeModes.RepeatedEigenvaluesAreFoundAsOftenAsTheyOccur. The count would tell if not.)
+void solve_slice(const BandedMatrix& k, const BandedMatrix& m, double low, double high, int wanted,
+                 double tolerance, std::vector<double>& values,
+                 std::vector<Eigen::VectorXd>& vectors, int& iterations) {
+  const int n = k.size();
+  Shifted probe;
+  double sigma = 0.5 * (low + high);
+  count_below(k, m, sigma, probe);  // a shift at which K - sigma M factorises
+  const int nev = std::min(wanted + std::max(4, wanted / 4), n - 2);
+  const int ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
+  ShiftInvert op(k, m);
+  MassProduct mass(m);
+  Spectra::SymGEigsShiftSolver<ShiftInvert, MassProduct, Spectra::GEigsMode::ShiftInvert> solver(
+      op, mass, nev, ncv, sigma);
+  std::mt19937 generator(12345);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::VectorXd start(n);
+  for (int i = 0; i < n; ++i) start(i) = uniform(generator);
+  solver.init(start.data());
+  solver.compute(Spectra::SortRule::LargestMagn, 500, tolerance, Spectra::SortRule::SmallestAlge);
+  iterations += static_cast<int>(solver.num_iterations());
+  const Eigen::VectorXd lambda = solver.eigenvalues();
+  const Eigen::MatrixXd phi = solver.eigenvectors();
+  // The slice's own: the `wanted` converged ones nearest the shift. Each must lie in the slice
+  // (to 1e-8 of its bounds, so that round-off at a bound does not count a mode in neither or in
+  // both slices); a mode the iteration missed would be replaced by one from outside, and so is
+  // caught too.
+  std::vector<Eigen::Index> nearest(static_cast<size_t>(lambda.size()));
+  for (Eigen::Index j = 0; j < lambda.size(); ++j) nearest[static_cast<size_t>(j)] = j;
+  std::stable_sort(nearest.begin(), nearest.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return std::abs(lambda(a) - sigma) < std::abs(lambda(b) - sigma);
+  });
+  int inside = 0;
+  for (size_t i = 0; i < nearest.size() && i < static_cast<size_t>(wanted); ++i) {
+    const double l = lambda(nearest[i]);
+    if (l >= low * (1.0 - 1e-8) && l < high * (1.0 + 1e-8)) ++inside;
+  }
+  if (inside != wanted) {
+    throw SimulationError("FE modes: the Lanczos iteration found " + std::to_string(inside) +
+                          " of the " + std::to_string(wanted) + " modes between " + hz(low) +
+                          " and " + hz(high) + " Hz");
+  }
+  for (int i = 0; i < wanted; ++i) {
+    values.push_back(lambda(nearest[static_cast<size_t>(i)]));
+    vectors.emplace_back(phi.col(nearest[static_cast<size_t>(i)]));
+  }
+}
+
+}  // namespace
 
 double FeModes::frequency_hz(int i) const { return omega(i) / (2.0 * std::numbers::pi); }
 
-FeModes compute_fe_modes(const FeModel& model, const FeStatics& statics, int num_modes,
-                         double tolerance) {
-  const int n = model.num_dofs;
-  if (num_modes < 1 || num_modes > n) {
-    throw InputError("num_modes", std::to_string(num_modes), "must be in 1..number of DOFs");
+BandedEigenpairs lowest_eigenpairs(const BandedMatrix& k, const BandedMatrix& m, int max_count,
+                                   double below, double tolerance) {
+  const int n = k.size();
+  if (m.size() != n || m.bandwidth() != k.bandwidth()) {
+    throw std::invalid_argument("lowest_eigenpairs: K and M of different sizes or bandwidths");
   }
-  BandedMatrix k = fe_stiffness_with_droppers(model, statics);
+  BandedEigenpairs out;
+  max_count = std::min(max_count, n);
+  if (max_count < 1 || !(below > 0.0)) {
+    out.vectors.resize(n, 0);
+    return out;
+  }
+  Shifted s;
+  double zero = 0.0;
+  if (count_below(k, m, zero, s) != 0 || zero != 0.0) {
+    throw SimulationError("FE modes: the stiffness matrix is not positive definite");
+  }
+  // The top of the spectrum wanted: `below`, or lower, where the count reaches max_count (by
+  // doubling from the lowest diagonal ratio, then bisection in frequency).
+  double top = below;
+  int count = std::isfinite(below) ? count_below(k, m, top, s) : n + 1;
+  if (count > max_count) {
+    double low = 0.0;
+    double high = std::numeric_limits<double>::infinity();
+    double guess = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) guess = std::min(guess, k.diagonal(i) / m.diagonal(i));
+    guess = std::min(guess, below);
+    // Grow until at least max_count lie below (the count reaches n once the guess passes the
+    // largest eigenvalue, so this ends).
+    int c = count_below(k, m, guess, s);
+    while (c < max_count && guess < below) {
+      low = guess;
+      guess = std::min(4.0 * guess, below);
+      c = count_below(k, m, guess, s);
+    }
+    high = guess;
+    count = c;
+    // Bisect in frequency until the top holds at most a slice's worth of modes too many.
+    for (int it = 0; it < 60 && count > max_count + kSliceModes / 2; ++it) {
+      double mid = std::pow(0.5 * (std::sqrt(low) + std::sqrt(high)), 2.0);
+      const int cm = count_below(k, m, mid, s);
+      if (cm >= max_count) {
+        high = mid;
+        count = cm;
+      } else {
+        low = mid;
+      }
+    }
+    top = high;
+  }
+  if (count == 0) {
+    out.vectors.resize(n, 0);
+    return out;
+  }
+
+  std::vector<double> values;
+  std::vector<Eigen::VectorXd> vectors;
+  if (n <= kDenseSize) {
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(dense(k), dense(m));
+    if (solver.info() != Eigen::Success) throw SimulationError("FE modes: dense solve failed");
+    for (int j = 0; j < n; ++j) {
+      if (solver.eigenvalues()(j) < top) {
+        values.push_back(solver.eigenvalues()(j));
+        vectors.emplace_back(solver.eigenvectors().col(j));
+      }
+    }
+  } else {
+    // Slices of [0, top) with at most kSliceModes eigenvalues each, cut in frequency (where a
+    // line's modes lie about evenly), each counted.
+    struct Slice {
+      double low, high;
+      int below_low, below_high;
+    };
+    std::vector<Slice> pending{{0.0, top, 0, count}};
+    std::vector<Slice> slices;
+    while (!pending.empty()) {
+      Slice sl = pending.back();
+      pending.pop_back();
+      const int inside = sl.below_high - sl.below_low;
+      if (inside == 0) continue;
+      if (inside <= kSliceModes) {
+        slices.push_back(sl);
+        continue;
+      }
+      double mid = std::pow(0.5 * (std::sqrt(sl.low) + std::sqrt(sl.high)), 2.0);
+      const int cm = count_below(k, m, mid, s);
+      if (mid <= sl.low || mid >= sl.high) {  // cannot be cut further (a tight cluster)
+        slices.push_back(sl);
+        continue;
+      }
+      pending.push_back({mid, sl.high, cm, sl.below_high});
+      pending.push_back({sl.low, mid, sl.below_low, cm});
+    }
+    for (const Slice& sl : slices) {
+      solve_slice(k, m, sl.low, sl.high, sl.below_high - sl.below_low, tolerance, values, vectors,
+                  out.iterations);
+    }
+    out.slices = static_cast<int>(slices.size());
+  }
+  // Ascending, the lowest max_count, each M-normalised with its largest entry positive.
+  std::vector<int> order(values.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return values[static_cast<size_t>(a)] < values[static_cast<size_t>(b)];
+  });
+  const int kept = std::min(static_cast<int>(order.size()), max_count);
+  out.values.resize(kept);
+  out.vectors.resize(n, kept);
+  Eigen::VectorXd mx(n);
+  for (int j = 0; j < kept; ++j) {
+    const size_t from = static_cast<size_t>(order[static_cast<size_t>(j)]);
+    out.values(j) = values[from];
+    Eigen::VectorXd v = vectors[from];
+    m.multiply(v.data(), mx.data());
+    v /= std::sqrt(v.dot(mx));
+    Eigen::Index peak = 0;
+    v.cwiseAbs().maxCoeff(&peak);
+    if (v(peak) < 0.0) v = -v;
+    out.vectors.col(j) = v;
+  }
+  return out;
+}
+
+namespace {
+
+// K0 (absorbing ends held as anchored) and M of the line about its statics.
+void line_matrices(const FeModel& model, const FeStatics& statics, BandedMatrix& k,
+                   BandedMatrix& m) {
+  const int n = model.num_dofs;
+  k = fe_stiffness_with_droppers(model, statics);
   if (!model.static_held.empty()) {
     // Absorbing ends as anchored: a spring far stiffer than anything else at their w.
     double stiffest = 0.0;
@@ -27,70 +290,47 @@ FeModes compute_fe_modes(const FeModel& model, const FeStatics& statics, int num
       if (dof >= 0) k.add(dof, dof, 1e8 * stiffest);
     }
   }
-  const BandedMatrix m = fe_mass_with_droppers(model, statics);
-  BandedLdlt factor;
-  if (!factor.factor(k)) {
+  m = fe_mass_with_droppers(model, statics);
+  BandedLdlt definite;
+  if (!definite.factor(k)) {
     throw InputError(
         "catenary", "",
         "the FE stiffness matrix is not positive definite; check that every wire is held");
   }
-  const int p = std::min(n, std::max(2 * num_modes, num_modes + 8));  // subspace size
-  Eigen::MatrixXd x(n, p);
-  std::mt19937 generator(12345);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  for (int j = 0; j < p; ++j) {
-    for (int i = 0; i < n; ++i) x(i, j) = uniform(generator);
-  }
-  Eigen::MatrixXd y(n, p);
-  Eigen::MatrixXd ky(n, p);
-  Eigen::MatrixXd my(n, p);
-  Eigen::VectorXd previous = Eigen::VectorXd::Zero(num_modes);
+}
+
+FeModes to_modes(BandedEigenpairs&& pairs) {
   FeModes out;
-  for (int it = 1; it <= 500; ++it) {
-    // Y = K^{-1} M X, then Rayleigh-Ritz on span(Y).
-    for (int j = 0; j < p; ++j) {
-      m.multiply(x.col(j).data(), y.col(j).data());
-      factor.solve(y.col(j).data());
-      k.multiply(y.col(j).data(), ky.col(j).data());
-      m.multiply(y.col(j).data(), my.col(j).data());
-    }
-    Eigen::MatrixXd kr = y.transpose() * ky;
-    Eigen::MatrixXd mr = y.transpose() * my;
-    kr = 0.5 * (kr + kr.transpose()).eval();
-    mr = 0.5 * (mr + mr.transpose()).eval();
-    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(kr, mr);
-    x = y * solver.eigenvectors();
-    const Eigen::VectorXd lambda = solver.eigenvalues().head(num_modes);
-    out.iterations = it;
-    const double change = ((lambda - previous).array().abs() / lambda.array().abs()).maxCoeff();
-    previous = lambda;
-    if (change < tolerance) break;
-  }
-  out.omega = previous.cwiseMax(0.0).cwiseSqrt();
-  out.shapes = x.leftCols(num_modes);
-  for (int j = 0; j < num_modes; ++j) {
-    m.multiply(out.shapes.col(j).data(), y.col(0).data());
-    out.shapes.col(j) /= std::sqrt(out.shapes.col(j).dot(y.col(0)));
-  }
+  out.omega = pairs.values.cwiseMax(0.0).cwiseSqrt();
+  out.shapes = std::move(pairs.vectors);
+  out.iterations = pairs.iterations;
   return out;
+}
+
+}  // namespace
+
+FeModes compute_fe_modes(const FeModel& model, const FeStatics& statics, int num_modes,
+                         double tolerance) {
+  const int n = model.num_dofs;
+  if (num_modes < 1 || num_modes > n) {
+    throw InputError("num_modes", std::to_string(num_modes), "must be in 1..number of DOFs");
+  }
+  BandedMatrix k;
+  BandedMatrix m;
+  line_matrices(model, statics, k, m);
+  return to_modes(
+      lowest_eigenpairs(k, m, num_modes, std::numeric_limits<double>::infinity(), tolerance));
 }
 
 FeModes compute_fe_modes_below(const FeModel& model, const FeStatics& statics, double max_hz,
                                int max_modes) {
-  const int n = model.num_dofs;
-  int count = std::min({n, max_modes, 40});
-  while (true) {
-    FeModes modes = compute_fe_modes(model, statics, count);
-    const bool enough = modes.frequency_hz(count - 1) > max_hz;
-    if (enough || count >= std::min(n, max_modes)) {
-      int kept = 0;
-      while (kept < modes.num_modes() && modes.frequency_hz(kept) <= max_hz) ++kept;
-      modes.omega.conservativeResize(kept);
-      modes.shapes.conservativeResize(Eigen::NoChange, kept);
-      return modes;
-    }
-    count = std::min({n, max_modes, 2 * count});
-  }
+  BandedMatrix k;
+  BandedMatrix m;
+  line_matrices(model, statics, k, m);
+  const double omega = 2.0 * std::numbers::pi * max_hz;
+  // Just above max_hz, so that a mode at max_hz itself is kept.
+  const double below = omega * omega * (1.0 + 1e-12);
+  return to_modes(lowest_eigenpairs(k, m, std::min(max_modes, model.num_dofs), below));
 }
 
 }  // namespace pantosim

@@ -139,10 +139,16 @@ class StoredBandedProduct {
 class BandedLdlt {
  public:
   /// Factorise; returns false (and leaves the object unusable) if a pivot is not positive.
-  /// Allocates only the first time (or when the size grows).
-  bool factor(const BandedMatrix& a);
+  /// Allocates only the first time (or when the size grows). With `definite` false, for a
+  /// symmetric indefinite matrix (still without pivoting): pivots of either sign are accepted
+  /// and counted (negative_pivots()), and it fails only for a pivot that is not finite or is
+  /// smaller than 1e-12 of its row's entries (the matrix then nearly singular).
+  bool factor(const BandedMatrix& a, bool definite = true);
   bool ok() const { return ok_; }
   int size() const { return n_; }
+  /// Negative pivots of the last factorisation: by Sylvester's law of inertia the number of
+  /// negative eigenvalues of the matrix (0 after a definite one).
+  int negative_pivots() const { return negative_; }
 
   /// x <- A^{-1} x, x of length n.
   void solve(double* x) const;
@@ -160,6 +166,7 @@ class BandedLdlt {
   int n_ = 0;
   int b_ = 0;
   bool ok_ = false;
+  int negative_ = 0;
   std::vector<double> inv_diag_;  ///< 1 / D
   std::vector<double> lower_;     ///< unit lower factor L, rows as in BandedMatrix
   std::vector<double> pivot_;     ///< D (scratch of factor(), kept to avoid allocation)
