@@ -5,7 +5,7 @@
 ///   pantosim run    [CASE] [--set K=V]... [--json] [--out DIR [--format LIST] [--plot] [--view]]
 ///                          [--quiet]
 ///   pantosim modes  CASE   [--set K=V]... [--json] [--shapes FILE.csv] [--convergence]
-///                          [--max-hz F]                (a case or a catenary file alone)
+///                          [--max-hz F] [--max-modes N]  (a case or a catenary file alone)
 ///   pantosim statics CASE  [--set K=V]... [--json] [--out DIR [--plot]]   (FE; or catenary)
 ///   pantosim sweep  [CASE] --vary K=... [--vary ...] [--zip K=... K2=...] [-j N] [--set K=V]...
 ///                          [--out DIR [--format LIST]]
@@ -83,6 +83,7 @@ struct ModesOptions {
   std::string shapes_file;
   bool convergence = false;
   double max_hz = 20.0;  ///< FE: the modes up to this frequency
+  int max_modes = 1000;  ///< FE: at most this many (the lowest)
 };
 
 struct StaticsOptions {
@@ -396,10 +397,11 @@ int command_fe_modes(const ModesOptions& o, const Case& c) {
                      "for the FE method refine catenary.fe.element_length_m instead");
   }
   if (!(o.max_hz > 0.0)) throw InputError("--max-hz", format_value(o.max_hz), "a frequency > 0");
+  if (o.max_modes < 1) throw InputError("--max-modes", std::to_string(o.max_modes), "at least 1");
   const CatenaryLine line = build_case_line(c);
   const FeLine& fe = *line.fe();
-  const FeModes modes =
-      with_location(c, [&] { return compute_fe_modes_below(fe.model, fe.statics, o.max_hz); });
+  const FeModes modes = with_location(
+      c, [&] { return compute_fe_modes_below(fe.model, fe.statics, o.max_hz, o.max_modes); });
   if (!o.shapes_file.empty()) write_file_atomic(o.shapes_file, fe_mode_shapes_csv(fe.model, modes));
   if (o.json) {
     fmt::print("{}", fe_modes_json(modes));
@@ -407,8 +409,16 @@ int command_fe_modes(const ModesOptions& o, const Case& c) {
   }
   print_field(0, "case", c.source);
   print_field(0, "catenary", fe.model.catenary.name);
-  fmt::print("{} modes up to {} Hz (finite elements, {} DOFs, every dropper taut)\n\n",
-             modes.num_modes(), format_value(o.max_hz), fe.model.num_dofs);
+  if (modes.modes_below > modes.num_modes()) {
+    fmt::print(
+        "the lowest {} of the {} modes up to {} Hz (--max-modes {}; finite elements, {} DOFs, "
+        "every dropper taut)\n\n",
+        modes.num_modes(), modes.modes_below, format_value(o.max_hz), o.max_modes,
+        fe.model.num_dofs);
+  } else {
+    fmt::print("{} modes up to {} Hz (finite elements, {} DOFs, every dropper taut)\n\n",
+               modes.num_modes(), format_value(o.max_hz), fe.model.num_dofs);
+  }
   Table table({"mode", "frequency_hz"});
   for (int i = 0; i < modes.num_modes(); ++i) {
     table.add({fmt::format("{}", i + 1), fmt::format("{:.4f}", modes.frequency_hz(i))});
@@ -719,6 +729,10 @@ int main(int argc, char** argv) {
                       "compare the kept frequencies at M, 2M, 4M, 8M sine terms (modal)");
   modes_cmd->add_option("--max-hz", modes.max_hz, "FE: the modes up to this frequency (20)")
       ->type_name("F");
+  modes_cmd
+      ->add_option("--max-modes", modes.max_modes,
+                   "FE: at most this many, the lowest (1000); the summary counts them all")
+      ->type_name("N");
 
   StaticsOptions statics;
   CLI::App* statics_cmd = app.add_subcommand(

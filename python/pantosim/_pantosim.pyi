@@ -772,6 +772,8 @@ class FeModes:
     omega: FloatArray
     shapes: FloatArray
     iterations: int
+    max_hz: float
+    modes_below: int
     frequencies_hz: FloatArray
     def frequency_hz(self, i: int) -> float: ...
 

@@ -306,6 +306,9 @@ void bind_catenary(py::module_& m) {
       .def_readonly("shapes", &FeModes::shapes, "(n, N), M-orthonormal")
       .def_readonly("iterations", &FeModes::iterations,
                     "Lanczos restarts, summed over the slices (0: solved dense)")
+      .def_readonly("max_hz", &FeModes::max_hz, "compute_fe_modes_below(): its max_hz (else inf)")
+      .def_readonly("modes_below", &FeModes::modes_below,
+                    "the modes up to max_hz, counted (more than listed when max_modes capped them)")
       .def_property_readonly(
           "frequencies_hz",
           [](const FeModes& f) {

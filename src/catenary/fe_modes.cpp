@@ -161,6 +161,7 @@ BandedEigenpairs lowest_eigenpairs(const BandedMatrix& k, const BandedMatrix& m,
   BandedEigenpairs out;
   max_count = std::min(max_count, n);
   if (max_count < 1 || !(below > 0.0)) {
+    if (!(below > 0.0)) out.counted = 0;  // K positive definite: no eigenvalue at or below 0
     out.vectors.resize(n, 0);
     return out;
   }
@@ -173,6 +174,7 @@ BandedEigenpairs lowest_eigenpairs(const BandedMatrix& k, const BandedMatrix& m,
   // doubling from the lowest diagonal ratio, then bisection in frequency).
   double top = below;
   int count = std::isfinite(below) ? count_below(k, m, top, s) : n + 1;
+  if (std::isfinite(below)) out.counted = count;
   if (count > max_count) {
     double low = 0.0;
     double high = std::numeric_limits<double>::infinity();
@@ -318,8 +320,11 @@ FeModes compute_fe_modes(const FeModel& model, const FeStatics& statics, int num
   BandedMatrix k;
   BandedMatrix m;
   line_matrices(model, statics, k, m);
-  return to_modes(
+  FeModes out = to_modes(
       lowest_eigenpairs(k, m, num_modes, std::numeric_limits<double>::infinity(), tolerance));
+  out.max_hz = std::numeric_limits<double>::infinity();
+  out.modes_below = out.num_modes();
+  return out;
 }
 
 FeModes compute_fe_modes_below(const FeModel& model, const FeStatics& statics, double max_hz,
@@ -330,7 +335,13 @@ FeModes compute_fe_modes_below(const FeModel& model, const FeStatics& statics, d
   const double omega = 2.0 * std::numbers::pi * max_hz;
   // Just above max_hz, so that a mode at max_hz itself is kept.
   const double below = omega * omega * (1.0 + 1e-12);
-  return to_modes(lowest_eigenpairs(k, m, std::min(max_modes, model.num_dofs), below));
+  if (max_modes < 1) throw InputError("max_modes", std::to_string(max_modes), "at least 1");
+  BandedEigenpairs pairs = lowest_eigenpairs(k, m, std::min(max_modes, model.num_dofs), below);
+  const int counted = pairs.counted;
+  FeModes out = to_modes(std::move(pairs));
+  out.max_hz = max_hz;
+  out.modes_below = counted;
+  return out;
 }
 
 }  // namespace pantosim

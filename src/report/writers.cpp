@@ -710,7 +710,13 @@ std::string fe_modes_json(const FeModes& modes) {
   json list = json::array();
   for (int i = 0; i < modes.num_modes(); ++i)
     list.push_back({{"index", i + 1}, {"frequency_hz", modes.frequency_hz(i)}});
-  json out{{"method", "fe"}, {"modes", std::move(list)}};
+  json out{{"method", "fe"}};
+  if (std::isfinite(modes.max_hz)) {
+    // Every mode up to max_hz, counted; "modes" lists the lowest of them (all unless capped).
+    out["max_hz"] = modes.max_hz;
+    out["modes_below_max_hz"] = modes.modes_below;
+  }
+  out["modes"] = std::move(list);
   return out.dump(2) + "\n";
 }
 

@@ -466,6 +466,19 @@ TEST_F(Cli, ModesOfAnFeLineUpToAFrequency) {
     previous = f;
   }
   EXPECT_EQ(first_line(read_text(work_ / "fe.csv")), "mode,wire,x_m,displacement");
+  // Every mode up to 5 Hz is listed, and counted.
+  EXPECT_EQ(j["max_hz"], 5.0);
+  EXPECT_EQ(j["modes_below_max_hz"], j["modes"].size());
+  // Capped: the lowest of them, and the summary says how many there are.
+  const Output capped = pantosim("modes " + shell_quote(file) + " --max-hz 5 --max-modes 10");
+  ASSERT_EQ(capped.exit_code, 0) << capped.err;
+  EXPECT_NE(capped.out.find(fmt::format("the lowest 10 of the {} modes up to 5 Hz (--max-modes 10;",
+                                        j["modes"].size())),
+            std::string::npos)
+      << capped.out;
+  const Output none = pantosim("modes " + shell_quote(file) + " --max-modes 0");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("--max-modes = 0: at least 1"), std::string::npos) << none.err;
   const Output convergence = pantosim("modes " + shell_quote(file) + " --convergence");
   EXPECT_EQ(convergence.exit_code, 2);
   EXPECT_NE(convergence.err.find("element_length_m"), std::string::npos) << convergence.err;

@@ -16,6 +16,11 @@ struct FeModes {
   Eigen::VectorXd omega;   ///< rad/s, ascending
   Eigen::MatrixXd shapes;  ///< n x N, M-orthonormal (phi^T M phi = 1)
   int iterations = 0;      ///< Lanczos restarts, summed over the slices (0: solved dense)
+  /// compute_fe_modes_below(): its max_hz and the number of modes up to it, counted by
+  /// inertia (more than num_modes() when its max_modes kept only the lowest); otherwise
+  /// infinity and num_modes().
+  double max_hz = 0.0;
+  int modes_below = 0;
 
   /// Hz, natural frequency of mode i.
   double frequency_hz(int i) const;
@@ -29,6 +34,8 @@ struct BandedEigenpairs {
   Eigen::MatrixXd vectors;  ///< n x N, M-orthonormal, each with its largest entry positive
   int iterations = 0;       ///< Lanczos restarts, summed over the slices (0: solved dense)
   int slices = 0;           ///< slices of the spectrum solved apart (0: solved dense)
+  int counted = -1;         ///< eigenvalues below `below`, counted by inertia (-1: not counted, as
+                            ///< for an infinite `below`)
 };
 
 /// Every eigenpair of K phi = lambda M phi with lambda < `below` (infinity: no bound), at most
@@ -47,7 +54,8 @@ BandedEigenpairs lowest_eigenpairs(const BandedMatrix& k, const BandedMatrix& m,
 FeModes compute_fe_modes(const FeModel& model, const FeStatics& statics, int num_modes,
                          double tolerance = 1e-10);
 
-/// Every mode up to `max_hz`, at most the `max_modes` lowest.
+/// Every mode up to `max_hz`, at most the `max_modes` lowest (FeModes::modes_below tells how
+/// many there are).
 FeModes compute_fe_modes_below(const FeModel& model, const FeStatics& statics, double max_hz,
                                int max_modes = 1000);
 
