@@ -73,17 +73,29 @@ class ShiftInvert {
   Shifted shifted_;
 };
 
-// Spectra's product with B = M.
+// Spectra's product with B = M (by its diagonal alone when it is diagonal, a lumped mass: the
+// M-inner products of the Lanczos iteration take a product each).
 class MassProduct {
  public:
   using Scalar = double;
-  explicit MassProduct(const BandedMatrix& m) : m_(m) {}
+  explicit MassProduct(const BandedMatrix& m)
+      : m_(m),
+        diagonal_(std::all_of(m.lower_entries().begin(), m.lower_entries().end(),
+                              [](double v) { return v == 0.0; })) {}
   Eigen::Index rows() const { return m_.size(); }
   Eigen::Index cols() const { return m_.size(); }
-  void perform_op(const double* x, double* y) const { m_.multiply(x, y); }
+  void perform_op(const double* x, double* y) const {
+    if (!diagonal_) {
+      m_.multiply(x, y);
+      return;
+    }
+    const double* d = m_.diagonal_entries().data();
+    for (int i = 0; i < m_.size(); ++i) y[i] = d[i] * x[i];
+  }
 
  private:
   const BandedMatrix& m_;
+  bool diagonal_;
 };
 
 Eigen::MatrixXd dense(const BandedMatrix& a) {
