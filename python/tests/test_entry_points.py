@@ -94,6 +94,13 @@ def test_the_fe_statics_and_modes_are_reachable(run) -> None:
     assert all(d.taut for d in statics.droppers)
     modes = pantosim.compute_fe_modes(model, statics, 4)
     assert np.all(np.diff(modes.frequencies_hz) >= 0) and modes.frequencies_hz[0] > 0
+    # Every mode up to a frequency, counted: as many as listed, and capped with the count kept.
+    below = pantosim.compute_fe_modes_below(model, statics, 2.0 * modes.frequencies_hz[3])
+    assert below.max_hz == 2.0 * modes.frequencies_hz[3]
+    assert below.modes_below == len(below.omega) > 4
+    capped = pantosim.compute_fe_modes_below(model, statics, below.max_hz, max_modes=4)
+    assert len(capped.omega) == 4 and capped.modes_below == below.modes_below
+    np.testing.assert_allclose(capped.frequencies_hz, modes.frequencies_hz, rtol=1e-10)
 
 
 def test_assess_equals_the_command_line(run, cli: str) -> None:

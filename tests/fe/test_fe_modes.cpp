@@ -11,6 +11,7 @@
 #include "pantosim/case/case.hpp"
 #include "pantosim/catenary/fe_modes.hpp"
 #include "pantosim/catenary/line.hpp"
+#include "support/fe_runs.hpp"
 #include "support/source_tree.hpp"
 
 namespace pantosim {
@@ -174,6 +175,24 @@ TEST(FeModes, LanczosMatchesADenseSolveOnARandomPencil) {
   expect_eigenpairs(k, m, e, 1e-8, 1e-8);
 }
 
+TEST(FeModes, ConsistentMassBeamFrequenciesOnTheLanczosPath) {
+  // A pinned beam under tension long enough (1,198 unknowns) for the Lanczos path, with the
+  // consistent (banded) mass: omega_m^2 = (EI k^4 + T k^2) / rho, k = m pi / L; error O((kh)^4).
+  const double L = 150.0, T = 20000.0, rho = 1.1, EI = 200.0;
+  CatenarySpec c = test::fe_wire(L, T, rho, EI, 0.25);
+  c.fe.mass_matrix = "consistent";
+  const FeModel model = build_fe_model(c);
+  ASSERT_GT(model.num_dofs, 1000);
+  const FeModes modes = compute_fe_modes(model, solve_fe_statics(model), 60);
+  ASSERT_EQ(modes.num_modes(), 60);
+  EXPECT_EQ(modes.modes_below, 60);
+  for (int j = 1; j <= 60; ++j) {
+    const double k = j * std::numbers::pi / L;
+    const double exact = std::sqrt((EI * k * k * k * k + T * k * k) / rho);
+    EXPECT_NEAR(modes.omega(j - 1) / exact, 1.0, 1e-5) << "mode " << j;
+  }
+}
+
 TEST(FeModes, EveryModeOfTheBenchmarkLineBelowTheBoundAndNoMore) {
   // The 2015 benchmark catenary (8,800 unknowns): the modes up to 5 Hz, each a solution, and
   // as many as the inertia of K - omega^2 M counts.
@@ -182,6 +201,7 @@ TEST(FeModes, EveryModeOfTheBenchmarkLineBelowTheBoundAndNoMore) {
   const FeModel& model = line.fe()->model;
   const FeModes modes = compute_fe_modes_below(model, line.fe()->statics, 5.0);
   ASSERT_GT(modes.num_modes(), 20);
+  EXPECT_EQ(modes.modes_below, modes.num_modes());
   EXPECT_LE(modes.frequency_hz(modes.num_modes() - 1), 5.0);
   BandedMatrix k = fe_stiffness_with_droppers(model, line.fe()->statics);
   const BandedMatrix m = fe_mass_with_droppers(model, line.fe()->statics);
