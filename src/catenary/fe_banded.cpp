@@ -231,8 +231,7 @@ bool BandedLdlt::factor(const BandedMatrix& a, bool definite) {
     if (definite) {
       if (!(di > 0.0) || !std::isfinite(di)) return false;
     } else {
-      // The row's size: its diagonal and lower entries in A (row i of `a`, not yet overwritten
-      // there; `row` holds the factor now).
+      // The row's size: its diagonal and lower entries in A (`row` holds the factor's now).
       double scale = std::abs(a.diagonal(i));
       const double* arow = a.lower_entries().data() + static_cast<size_t>(i) * b;
       for (int p = t0; p < b; ++p) scale += std::abs(arow[p]);

@@ -205,7 +205,7 @@ TEST(FeModes, EveryModeOfTheBenchmarkLineBelowTheBoundAndNoMore) {
   EXPECT_LE(modes.frequency_hz(modes.num_modes() - 1), 5.0);
   BandedMatrix k = fe_stiffness_with_droppers(model, line.fe()->statics);
   const BandedMatrix m = fe_mass_with_droppers(model, line.fe()->statics);
-  for (int dof : model.static_held) EXPECT_LT(dof, 0) << "this line has no absorbing end";
+  ASSERT_TRUE(model.static_held.empty()) << "K0 here is the solver's only without absorbing ends";
   const double omega = 2.0 * std::numbers::pi * 5.0;
   BandedMatrix shifted = k;
   shifted.add_scaled(m, -omega * omega);

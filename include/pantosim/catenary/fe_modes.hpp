@@ -6,6 +6,7 @@
 /// Sylvester's law of inertia so that none is missed (docs/fe-model.md, "Natural modes").
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "pantosim/catenary/fe_statics.hpp"
 
@@ -19,7 +20,7 @@ struct FeModes {
   /// compute_fe_modes_below(): its max_hz and the number of modes up to it, counted by
   /// inertia (more than num_modes() when its max_modes kept only the lowest); otherwise
   /// infinity and num_modes().
-  double max_hz = 0.0;
+  double max_hz = std::numeric_limits<double>::infinity();
   int modes_below = 0;
 
   /// Hz, natural frequency of mode i.
