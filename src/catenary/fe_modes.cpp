@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "pantosim/error.hpp"
 
@@ -51,16 +52,20 @@ int count_below(const BandedMatrix& k, const BandedMatrix& m, double& sigma, Shi
   throw SimulationError("FE modes: K - sigma M cannot be factorised near " + hz(start) + " Hz");
 }
 
-// Spectra's operator of the shift-and-invert mode: y = (K - sigma M)^{-1} x.
+// Spectra's operator of the shift-and-invert mode: y = (K - sigma M)^{-1} x. Made with the
+// factor of K - sigma M at one shift already (count_below's), which set_shift() reuses for it.
 class ShiftInvert {
  public:
   using Scalar = double;
-  ShiftInvert(const BandedMatrix& k, const BandedMatrix& m) : k_(k), m_(m) {}
+  ShiftInvert(const BandedMatrix& k, const BandedMatrix& m, Shifted&& factored, double sigma)
+      : k_(k), m_(m), shifted_(std::move(factored)), sigma_(sigma) {}
   Eigen::Index rows() const { return k_.size(); }
   Eigen::Index cols() const { return k_.size(); }
   void set_shift(double sigma) {
+    if (sigma == sigma_) return;
     if (!factor_at(k_, m_, sigma, shifted_))
       throw SimulationError("FE modes: K - sigma M cannot be factorised at " + hz(sigma) + " Hz");
+    sigma_ = sigma;
   }
   void perform_op(const double* x, double* y) const {
     std::copy(x, x + k_.size(), y);
@@ -71,6 +76,7 @@ class ShiftInvert {
   const BandedMatrix& k_;
   const BandedMatrix& m_;
   Shifted shifted_;
+  double sigma_;  ///< the shift shifted_ is factorised at
 };
 
 // Spectra's product with B = M (by its diagonal alone when it is diagonal, a lumped mass: the
@@ -117,12 +123,12 @@ void solve_slice(const BandedMatrix& k, const BandedMatrix& m, double low, doubl
                  double tolerance, std::vector<double>& values,
                  std::vector<Eigen::VectorXd>& vectors, int& iterations) {
   const int n = k.size();
-  Shifted probe;
+  Shifted factored;
   double sigma = 0.5 * (low + high);
-  count_below(k, m, sigma, probe);  // a shift at which K - sigma M factorises
+  count_below(k, m, sigma, factored);  // a shift at which K - sigma M factorises
   const int nev = std::min(wanted + std::max(4, wanted / 4), n - 2);
   const int ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
-  ShiftInvert op(k, m);
+  ShiftInvert op(k, m, std::move(factored), sigma);
   MassProduct mass(m);
   Spectra::SymGEigsShiftSolver<ShiftInvert, MassProduct, Spectra::GEigsMode::ShiftInvert> solver(
       op, mass, nev, ncv, sigma);
@@ -189,7 +195,6 @@ BandedEigenpairs lowest_eigenpairs(const BandedMatrix& k, const BandedMatrix& m,
   if (std::isfinite(below)) out.counted = count;
   if (count > max_count) {
     double low = 0.0;
-    double high = std::numeric_limits<double>::infinity();
     double guess = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n; ++i) guess = std::min(guess, k.diagonal(i) / m.diagonal(i));
     guess = std::min(guess, below);
@@ -201,7 +206,7 @@ BandedEigenpairs lowest_eigenpairs(const BandedMatrix& k, const BandedMatrix& m,
       guess = std::min(4.0 * guess, below);
       c = count_below(k, m, guess, s);
     }
-    high = guess;
+    double high = guess;
     count = c;
     // Bisect in frequency until the top holds at most a slice's worth of modes too many.
     for (int it = 0; it < 60 && count > max_count + kSliceModes / 2; ++it) {
@@ -348,7 +353,7 @@ FeModes compute_fe_modes_below(const FeModel& model, const FeStatics& statics, d
   // Just above max_hz, so that a mode at max_hz itself is kept.
   const double below = omega * omega * (1.0 + 1e-12);
   if (max_modes < 1) throw InputError("max_modes", std::to_string(max_modes), "at least 1");
-  BandedEigenpairs pairs = lowest_eigenpairs(k, m, std::min(max_modes, model.num_dofs), below);
+  BandedEigenpairs pairs = lowest_eigenpairs(k, m, max_modes, below);
   const int counted = pairs.counted;
   FeModes out = to_modes(std::move(pairs));
   out.max_hz = max_hz;

@@ -84,6 +84,10 @@ TEST(FeModes, InertiaCountsTheEigenvaluesBelowTheShift) {
     ASSERT_TRUE(f.factor(shifted, false)) << j;
     EXPECT_EQ(f.negative_pivots(), j);
   }
+  // A pivot exactly zero is refused: at sigma = 2 the first pivot is 2 - sigma = 0.
+  BandedMatrix zero_pivot = k;
+  zero_pivot.add_scaled(m, -2.0);
+  EXPECT_FALSE(f.factor(zero_pivot, false));
   // At an eigenvalue (to round-off) the matrix is singular: a pivot is (nearly) zero.
   BandedMatrix singular = k;
   singular.add_scaled(m, -string_eigenvalue(150, n));
