@@ -1,67 +1,95 @@
 // Body of the SIMD kernels (see kernels.hpp). Included by kernels_<isa>.cpp with
 // PANTOSIM_SIMD_NAMESPACE, PANTOSIM_SIMD_NAME, PANTOSIM_SIMD_LANES and PANTOSIM_SIMD_HALF (the
 // half-lane variant's Kernels address, or nullptr) defined, twice: the half variant first. The
-// compiler vectorises the loops over lanes for the instruction set of that file. No header
-// included.
+// lane kernels are written with vector types, the rest left to the compiler's vectoriser, for
+// the instruction set of that file. No header included.
 
 namespace pantosim::simd::PANTOSIM_SIMD_NAMESPACE {
 namespace {
 
 constexpr int kLanes = PANTOSIM_SIMD_LANES;
 
+// The lane kernels (solve, spikes, products) work on a lane row as kRowVectors vectors of
+// kLaneWidth doubles, the widest this instruction set has up to kLanes (GCC/Clang vector
+// extension): each `s - l x` and `s + l x` of vectors is then one fused multiply-add wherever
+// the instruction set has them, whatever the lane count. Left to the loop vectoriser, GCC
+// fused some terms in one lane width and not in another (the AVX-512 variant of four lanes at
+// bandwidths 8 and above, the AVX2 one at bandwidth 2, seen on Zen 5), and the variants with
+// half the lanes must agree bit for bit with the full ones (docs/fe-model.md, "Threads").
+#if defined(__AVX512F__)
+constexpr int kNativeWidth = 8;
+#elif defined(__AVX__)
+constexpr int kNativeWidth = 4;
+#else
+constexpr int kNativeWidth = 2;
+#endif
+constexpr int kLaneWidth = kLanes < kNativeWidth ? kLanes : kNativeWidth;
+constexpr int kRowVectors = kLanes / kLaneWidth;
+using LaneVec = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
+
+// Unaligned loads and stores of one LaneVec (by memcpy: defined for any address, one
+// instruction).
+inline LaneVec load_lanes(const double* p) {
+  LaneVec v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store_lanes(double* p, LaneVec v) { __builtin_memcpy(p, &v, sizeof v); }
+
 // Forward substitution with a register window of the last B solved rows (in the row r
 // recurrence the term in row r - 1 is subtracted last, alone, so the dependency chain from one
-// row to the next is one multiply and one subtraction), scaling by 1/D, then backward
-// substitution in dot-product form: x_r = z_r - sum_{t=1..B} L(r + t, r) x_{r+t}, with
-// L(r + t, r) at entry B - t of row r + t. Right-hand side `rhs` and solution `x` (distinct)
-// in the lane layout.
+// row to the next is one multiply-add), scaling by 1/D, then backward substitution in
+// dot-product form: x_r = z_r - sum_{t=1..B} L(r + t, r) x_{r+t}, with L(r + t, r) at entry
+// B - t of row r + t. Right-hand side `rhs` and solution `x` (distinct) in the lane layout.
 template <int B>
 void solve_fixed(int rows, const double* __restrict lower, const double* __restrict inv_diag,
                  const double* __restrict rhs, double* __restrict x) {
   constexpr int P = kLanes;
-  double w[B][P];
+  constexpr int V = kRowVectors;
+  constexpr int W = kLaneWidth;
+  LaneVec w[B][V];
   for (int t = 0; t < B; ++t) {
-    for (int j = 0; j < P; ++j) w[t][j] = 0.0;
+    for (int k = 0; k < V; ++k) w[t][k] = LaneVec{};
   }
   for (int r = 0; r < rows; ++r) {
     const double* l = lower + static_cast<long>(r) * B * P;
     double* xr = x + static_cast<long>(r) * P;
     const double* fr = rhs + static_cast<long>(r) * P;
-    double s[P];
-    for (int j = 0; j < P; ++j) s[j] = fr[j];
-    for (int t = 0; t < B - 1; ++t) {
-      for (int j = 0; j < P; ++j) s[j] -= l[t * P + j] * w[t][j];
-    }
-    for (int j = 0; j < P; ++j) s[j] -= l[(B - 1) * P + j] * w[B - 1][j];
-    for (int t = 0; t < B - 1; ++t) {
-      for (int j = 0; j < P; ++j) w[t][j] = w[t + 1][j];
-    }
     const double* dr = inv_diag + static_cast<long>(r) * P;
-    for (int j = 0; j < P; ++j) {
-      w[B - 1][j] = s[j];
-      xr[j] = s[j] * dr[j];
+    LaneVec s[V];
+    for (int k = 0; k < V; ++k) s[k] = load_lanes(fr + k * W);
+    for (int t = 0; t < B - 1; ++t) {
+      for (int k = 0; k < V; ++k) s[k] -= load_lanes(l + t * P + k * W) * w[t][k];
+    }
+    for (int k = 0; k < V; ++k) s[k] -= load_lanes(l + (B - 1) * P + k * W) * w[B - 1][k];
+    for (int t = 0; t < B - 1; ++t) {
+      for (int k = 0; k < V; ++k) w[t][k] = w[t + 1][k];
+    }
+    for (int k = 0; k < V; ++k) {
+      w[B - 1][k] = s[k];
+      store_lanes(xr + k * W, s[k] * load_lanes(dr + k * W));
     }
   }
   // Backward: w[t] = x_{r+1+t}; rows >= `rows` are zero (and so are their L entries).
   for (int t = 0; t < B; ++t) {
-    for (int j = 0; j < P; ++j) w[t][j] = 0.0;
+    for (int k = 0; k < V; ++k) w[t][k] = LaneVec{};
   }
   for (int r = rows - 1; r >= 0; --r) {
     double* xr = x + static_cast<long>(r) * P;
-    double s[P];
-    for (int j = 0; j < P; ++j) s[j] = xr[j];
+    LaneVec s[V];
+    for (int k = 0; k < V; ++k) s[k] = load_lanes(xr + k * W);
     for (int t = B; t >= 2; --t) {
       const double* l = lower + (static_cast<long>(r + t) * B + (B - t)) * P;
-      for (int j = 0; j < P; ++j) s[j] -= l[j] * w[t - 1][j];
+      for (int k = 0; k < V; ++k) s[k] -= load_lanes(l + k * W) * w[t - 1][k];
     }
     const double* l1 = lower + (static_cast<long>(r + 1) * B + (B - 1)) * P;
-    for (int j = 0; j < P; ++j) s[j] -= l1[j] * w[0][j];
+    for (int k = 0; k < V; ++k) s[k] -= load_lanes(l1 + k * W) * w[0][k];
     for (int t = B - 1; t >= 1; --t) {
-      for (int j = 0; j < P; ++j) w[t][j] = w[t - 1][j];
+      for (int k = 0; k < V; ++k) w[t][k] = w[t - 1][k];
     }
-    for (int j = 0; j < P; ++j) {
-      w[0][j] = s[j];
-      xr[j] = s[j];
+    for (int k = 0; k < V; ++k) {
+      w[0][k] = s[k];
+      store_lanes(xr + k * W, s[k]);
     }
   }
 }
@@ -71,30 +99,38 @@ void solve_generic(int b, int rows, const double* __restrict lower,
                    const double* __restrict inv_diag, const double* __restrict rhs,
                    double* __restrict x) {
   constexpr int P = kLanes;
+  constexpr int V = kRowVectors;
+  constexpr int W = kLaneWidth;
   for (long i = 0; i < static_cast<long>(rows) * P; ++i) x[i] = rhs[i];
   for (int r = 0; r < rows; ++r) {
     const double* l = lower + static_cast<long>(r) * b * P;
-    double s[P];
-    for (int j = 0; j < P; ++j) s[j] = x[static_cast<long>(r) * P + j];
+    double* xr = x + static_cast<long>(r) * P;
+    LaneVec s[V];
+    for (int k = 0; k < V; ++k) s[k] = load_lanes(xr + k * W);
     for (int t = 0; t < b; ++t) {
       const int c = r - b + t;
       if (c < 0) continue;
-      for (int j = 0; j < P; ++j) s[j] -= l[t * P + j] * x[static_cast<long>(c) * P + j];
+      const double* xc = x + static_cast<long>(c) * P;
+      for (int k = 0; k < V; ++k) s[k] -= load_lanes(l + t * P + k * W) * load_lanes(xc + k * W);
     }
-    for (int j = 0; j < P; ++j) x[static_cast<long>(r) * P + j] = s[j];
+    for (int k = 0; k < V; ++k) store_lanes(xr + k * W, s[k]);
   }
   for (int r = 0; r < rows; ++r) {
-    for (int j = 0; j < P; ++j)
-      x[static_cast<long>(r) * P + j] *= inv_diag[static_cast<long>(r) * P + j];
+    double* xr = x + static_cast<long>(r) * P;
+    const double* dr = inv_diag + static_cast<long>(r) * P;
+    for (int k = 0; k < V; ++k)
+      store_lanes(xr + k * W, load_lanes(xr + k * W) * load_lanes(dr + k * W));
   }
   for (int r = rows - 1; r >= 0; --r) {
-    double s[P];
-    for (int j = 0; j < P; ++j) s[j] = x[static_cast<long>(r) * P + j];
+    double* xr = x + static_cast<long>(r) * P;
+    LaneVec s[V];
+    for (int k = 0; k < V; ++k) s[k] = load_lanes(xr + k * W);
     for (int t = 1; t <= b && r + t < rows; ++t) {
       const double* l = lower + (static_cast<long>(r + t) * b + (b - t)) * P;
-      for (int j = 0; j < P; ++j) s[j] -= l[j] * x[static_cast<long>(r + t) * P + j];
+      const double* xc = x + static_cast<long>(r + t) * P;
+      for (int k = 0; k < V; ++k) s[k] -= load_lanes(l + k * W) * load_lanes(xc + k * W);
     }
-    for (int j = 0; j < P; ++j) x[static_cast<long>(r) * P + j] = s[j];
+    for (int k = 0; k < V; ++k) store_lanes(xr + k * W, s[k]);
   }
 }
 
@@ -134,18 +170,49 @@ void lane_solve(int b, int rows, const double* lower, const double* inv_diag, co
   }
 }
 
-void spike_correct(int b, int rows, const double* __restrict g, const double* __restrict side,
-                   double* __restrict x) {
+// B > 0: the bandwidth as a constant (the loop over q unrolled).
+template <int B>
+void spike_rows(int b, int rows, const double* __restrict g, const double* __restrict side,
+                double* __restrict x) {
   constexpr int P = kLanes;
+  constexpr int V = kRowVectors;
+  constexpr int W = kLaneWidth;
+  if constexpr (B > 0) b = B;
   for (int r = 0; r < rows; ++r) {
     double* xr = x + static_cast<long>(r) * P;
     const double* gr = g + static_cast<long>(r) * b * P;
-    double s[P];
-    for (int j = 0; j < P; ++j) s[j] = xr[j];
+    LaneVec s[V];
+    for (int k = 0; k < V; ++k) s[k] = load_lanes(xr + k * W);
     for (int q = 0; q < b; ++q) {
-      for (int j = 0; j < P; ++j) s[j] -= gr[q * P + j] * side[q * P + j];
+      for (int k = 0; k < V; ++k)
+        s[k] -= load_lanes(gr + q * P + k * W) * load_lanes(side + q * P + k * W);
     }
-    for (int j = 0; j < P; ++j) xr[j] = s[j];
+    for (int k = 0; k < V; ++k) store_lanes(xr + k * W, s[k]);
+  }
+}
+
+void spike_correct(int b, int rows, const double* g, const double* side, double* x) {
+  switch (b) {
+    case 1:
+      return spike_rows<1>(b, rows, g, side, x);
+    case 2:
+      return spike_rows<2>(b, rows, g, side, x);
+    case 3:
+      return spike_rows<3>(b, rows, g, side, x);
+    case 4:
+      return spike_rows<4>(b, rows, g, side, x);
+    case 5:
+      return spike_rows<5>(b, rows, g, side, x);
+    case 6:
+      return spike_rows<6>(b, rows, g, side, x);
+    case 7:
+      return spike_rows<7>(b, rows, g, side, x);
+    case 8:
+      return spike_rows<8>(b, rows, g, side, x);
+    case 9:
+      return spike_rows<9>(b, rows, g, side, x);
+    default:
+      return spike_rows<0>(b, rows, g, side, x);
   }
 }
 
@@ -158,28 +225,30 @@ inline void product_row(int nu, const int* __restrict dist, int rows, int r,
                         const double* __restrict lower, const double* __restrict diag,
                         const double* __restrict x, double* __restrict y) {
   constexpr int P = kLanes;
+  constexpr int V = kRowVectors;
+  constexpr int W = kLaneWidth;
   if constexpr (NU > 0) nu = NU;
   const long rp = static_cast<long>(r) * P;
-  // The sum starts from 0, not from the diagonal's product, so that each term is contracted
-  // one way only, fma(l, x, s), whatever the lane count (the variants with half the lanes must
-  // agree bit for bit; docs/fe-model.md, "Threads").
-  double s[P];
-  for (int j = 0; j < P; ++j) s[j] = 0.0 + diag[rp + j] * x[rp + j];
+  // The sum starts from 0, not from the diagonal's product, so that each term is one
+  // multiply-add into it (the diagonal's too, as the versions before this one had it).
+  LaneVec s[V];
+  for (int k = 0; k < V; ++k)
+    s[k] = LaneVec{} + load_lanes(diag + rp + k * W) * load_lanes(x + rp + k * W);
   for (int u = 0; u < nu; ++u) {
     const int c = r - dist[u];
     if (kChecked && c < 0) continue;
     const double* l = lower + (static_cast<long>(r) * nu + u) * P;
     const double* xc = x + static_cast<long>(c) * P;
-    for (int j = 0; j < P; ++j) s[j] += l[j] * xc[j];
+    for (int k = 0; k < V; ++k) s[k] += load_lanes(l + k * W) * load_lanes(xc + k * W);
   }
   for (int u = 0; u < nu; ++u) {
     const int c = r + dist[u];
     if (kChecked && c >= rows) continue;
     const double* l = lower + (static_cast<long>(c) * nu + u) * P;
     const double* xc = x + static_cast<long>(c) * P;
-    for (int j = 0; j < P; ++j) s[j] += l[j] * xc[j];
+    for (int k = 0; k < V; ++k) s[k] += load_lanes(l + k * W) * load_lanes(xc + k * W);
   }
-  for (int j = 0; j < P; ++j) y[rp + j] = s[j];
+  for (int k = 0; k < V; ++k) store_lanes(y + rp + k * W, s[k]);
 }
 
 template <int NU>

@@ -54,7 +54,7 @@ TEST(FeThreads, TwoGroupsSolveAndMultiplyExactlyAsOne) {
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   TaskTeam team(2);
   for (const std::string& variant : available_simd_variants()) {
-    for (int b : {1, 3, 5, 8}) {
+    for (int b : {1, 2, 3, 5, 8, 9, 11}) {
       for (int n : {60 * b + 40, 997, 3001}) {
         const BandedMatrix a = test::mass_dominated_band(n, b, generator);
         BandedPartitionedLdlt one;
