@@ -339,20 +339,19 @@ FeModes compute_fe_modes(const FeModel& model, const FeStatics& statics, int num
   line_matrices(model, statics, k, m);
   FeModes out = to_modes(
       lowest_eigenpairs(k, m, num_modes, std::numeric_limits<double>::infinity(), tolerance));
-  out.max_hz = std::numeric_limits<double>::infinity();
-  out.modes_below = out.num_modes();
+  out.modes_below = out.num_modes();  // max_hz stays infinite
   return out;
 }
 
 FeModes compute_fe_modes_below(const FeModel& model, const FeStatics& statics, double max_hz,
                                int max_modes) {
+  if (max_modes < 1) throw InputError("max_modes", std::to_string(max_modes), "at least 1");
   BandedMatrix k;
   BandedMatrix m;
   line_matrices(model, statics, k, m);
   const double omega = 2.0 * std::numbers::pi * max_hz;
   // Just above max_hz, so that a mode at max_hz itself is kept.
   const double below = omega * omega * (1.0 + 1e-12);
-  if (max_modes < 1) throw InputError("max_modes", std::to_string(max_modes), "at least 1");
   BandedEigenpairs pairs = lowest_eigenpairs(k, m, max_modes, below);
   const int counted = pairs.counted;
   FeModes out = to_modes(std::move(pairs));

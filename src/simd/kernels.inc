@@ -134,40 +134,33 @@ void solve_generic(int b, int rows, const double* __restrict lower,
   }
 }
 
+// f(Constant<v>{}) for 1 <= v <= Max, else f(Constant<0>{}): a bandwidth or a count known only
+// at run time, given to a kernel as a constant (its loops over it then unrolled).
+template <int N>
+struct Constant {
+  static constexpr int value = N;
+};
+template <int Max, class F>
+inline void with_constant(int v, const F& f) {
+  if constexpr (Max == 0) {
+    f(Constant<0>{});
+  } else if (v == Max) {
+    f(Constant<Max>{});
+  } else {
+    with_constant<Max - 1>(v, f);
+  }
+}
+
+// The register window's kernel up to bandwidth 9, the generic one beyond.
 void lane_solve(int b, int rows, const double* lower, const double* inv_diag, const double* rhs,
                 double* x) {
-  switch (b) {
-    case 1:
-      solve_fixed<1>(rows, lower, inv_diag, rhs, x);
-      break;
-    case 2:
-      solve_fixed<2>(rows, lower, inv_diag, rhs, x);
-      break;
-    case 3:
-      solve_fixed<3>(rows, lower, inv_diag, rhs, x);
-      break;
-    case 4:
-      solve_fixed<4>(rows, lower, inv_diag, rhs, x);
-      break;
-    case 5:
-      solve_fixed<5>(rows, lower, inv_diag, rhs, x);
-      break;
-    case 6:
-      solve_fixed<6>(rows, lower, inv_diag, rhs, x);
-      break;
-    case 7:
-      solve_fixed<7>(rows, lower, inv_diag, rhs, x);
-      break;
-    case 8:
-      solve_fixed<8>(rows, lower, inv_diag, rhs, x);
-      break;
-    case 9:
-      solve_fixed<9>(rows, lower, inv_diag, rhs, x);
-      break;
-    default:
+  with_constant<9>(b, [&](auto c) {
+    if constexpr (decltype(c)::value > 0) {
+      solve_fixed<decltype(c)::value>(rows, lower, inv_diag, rhs, x);
+    } else {
       solve_generic(b, rows, lower, inv_diag, rhs, x);
-      break;
-  }
+    }
+  });
 }
 
 // B > 0: the bandwidth as a constant (the loop over q unrolled).
@@ -192,28 +185,7 @@ void spike_rows(int b, int rows, const double* __restrict g, const double* __res
 }
 
 void spike_correct(int b, int rows, const double* g, const double* side, double* x) {
-  switch (b) {
-    case 1:
-      return spike_rows<1>(b, rows, g, side, x);
-    case 2:
-      return spike_rows<2>(b, rows, g, side, x);
-    case 3:
-      return spike_rows<3>(b, rows, g, side, x);
-    case 4:
-      return spike_rows<4>(b, rows, g, side, x);
-    case 5:
-      return spike_rows<5>(b, rows, g, side, x);
-    case 6:
-      return spike_rows<6>(b, rows, g, side, x);
-    case 7:
-      return spike_rows<7>(b, rows, g, side, x);
-    case 8:
-      return spike_rows<8>(b, rows, g, side, x);
-    case 9:
-      return spike_rows<9>(b, rows, g, side, x);
-    default:
-      return spike_rows<0>(b, rows, g, side, x);
-  }
+  with_constant<9>(b, [&](auto c) { spike_rows<decltype(c)::value>(b, rows, g, side, x); });
 }
 
 // Row r of y = A x for `lanes` symmetric band matrices in the compact lane layout of
@@ -266,24 +238,9 @@ void lane_product(int nu, const int* dist, int rows, const double* lower, const 
                   const double* x, double* y) {
   int reach = 0;
   for (int u = 0; u < nu; ++u) reach = dist[u] > reach ? dist[u] : reach;
-  switch (nu) {
-    case 0:
-      return product_rows<0>(0, dist, reach, rows, lower, diag, x, y);
-    case 1:
-      return product_rows<1>(nu, dist, reach, rows, lower, diag, x, y);
-    case 2:
-      return product_rows<2>(nu, dist, reach, rows, lower, diag, x, y);
-    case 3:
-      return product_rows<3>(nu, dist, reach, rows, lower, diag, x, y);
-    case 4:
-      return product_rows<4>(nu, dist, reach, rows, lower, diag, x, y);
-    case 5:
-      return product_rows<5>(nu, dist, reach, rows, lower, diag, x, y);
-    case 6:
-      return product_rows<6>(nu, dist, reach, rows, lower, diag, x, y);
-    default:
-      return product_rows<0>(nu, dist, reach, rows, lower, diag, x, y);
-  }
+  with_constant<6>(nu, [&](auto c) {
+    product_rows<decltype(c)::value>(nu, dist, reach, rows, lower, diag, x, y);
+  });
 }
 
 // The loops take every vector as a __restrict parameter, so that the compiler knows the
